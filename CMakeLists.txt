@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(sid VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SID_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SID_NATIVE "Tune for the build machine (-march=native)" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(SID_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(SID_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 QUIET)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+
+# The engine: physics, neighbor search, simulation driver. No MPI here.
+add_library(sid_engine STATIC
+  src/core/material_table.cpp
+  src/core/particle_store.cpp
+  src/neighbor/neighbor_list.cpp
+  src/physics/force_compute.cpp
+  src/app/simulation.cpp
+  src/app/generators.cpp
+  src/app/diagnostics.cpp
+  decomposition/periodic_images.cpp
+)
+target_include_directories(sid_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
+target_link_libraries(sid_engine PUBLIC Eigen3::Eigen)
+
+# File formats and configuration.
+add_library(sid_io STATIC
+  io/config.cpp
+  io/config_schema.cpp
+  io/liggghts_data.cpp
+  io/liggghts_dump.cpp
+  io/summary.cpp
+)
+target_link_libraries(sid_io PUBLIC sid_engine tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+
+add_executable(sid src/app/main.cpp src/app/run_command.cpp)
+target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
+target_link_libraries(sid PRIVATE sid_io sid_engine MPI::MPI_CXX)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,463 @@
+#include "io/config.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "io/config_schema.h"
+
+namespace sid {
+
+namespace {
+
+std::string where(const std::string& file, const toml::source_region& src) {
+  std::ostringstream o;
+  o << file;
+  if (src.begin.line > 0) o << ":" << src.begin.line;
+  return o.str();
+}
+
+// Reads one table, remembering which keys were consumed so that leftovers are reported as unknown.
+class TableReader {
+ public:
+  TableReader(const toml::table& t, std::string name, std::string file)
+      : t_(t), name_(std::move(name)), file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& msg) const {
+    const toml::node* n = t_.get(key);
+    throw ConfigError(where(file_, n ? n->source() : t_.source()) + ": [" + name_ + "] " + key + ": " + msg);
+  }
+  int line(const std::string& key) const {
+    const toml::node* n = t_.get(key);
+    return n ? static_cast<int>(n->source().begin.line) : static_cast<int>(t_.source().begin.line);
+  }
+  const toml::node* node(const std::string& key) {
+    if (!find_schema(name_, key)) throw std::logic_error("schema lacks " + name_ + "." + key);
+    seen_.insert(key);
+    return t_.get(key);
+  }
+  std::optional<double> number(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    if (auto v = n->value_exact<double>()) return *v;
+    if (auto v = n->value_exact<std::int64_t>()) return static_cast<double>(*v);
+    fail(key, "expected a number, got " + type_name(*n));
+  }
+  std::optional<std::int64_t> integer(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    if (auto v = n->value_exact<std::int64_t>()) return *v;
+    fail(key, "expected an integer, got " + type_name(*n));
+  }
+  std::optional<bool> boolean(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    if (auto v = n->value_exact<bool>()) return *v;
+    fail(key, "expected true or false, got " + type_name(*n));
+  }
+  std::optional<std::string> string(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    if (auto v = n->value_exact<std::string>()) return *v;
+    fail(key, "expected a string, got " + type_name(*n));
+  }
+  std::optional<std::vector<double>> numbers(const std::string& key, std::size_t size) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    const toml::array* a = n->as_array();
+    if (!a || (size && a->size() != size))
+      fail(key, "expected an array of " + std::to_string(size) + " numbers");
+    std::vector<double> out;
+    for (const auto& e : *a) {
+      if (auto v = e.value_exact<double>()) out.push_back(*v);
+      else if (auto vi = e.value_exact<std::int64_t>()) out.push_back(static_cast<double>(*vi));
+      else fail(key, "array elements must be numbers");
+    }
+    return out;
+  }
+  std::optional<std::vector<std::string>> strings(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "expected an array of strings");
+    std::vector<std::string> out;
+    for (const auto& e : *a) {
+      if (auto v = e.value_exact<std::string>()) out.push_back(*v);
+      else fail(key, "array elements must be strings");
+    }
+    return out;
+  }
+  std::optional<std::vector<std::int64_t>> integers(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "expected an array of integers");
+    std::vector<std::int64_t> out;
+    for (const auto& e : *a) {
+      if (auto v = e.value_exact<std::int64_t>()) out.push_back(*v);
+      else fail(key, "array elements must be integers");
+    }
+    return out;
+  }
+  // Required positive / ranged helpers.
+  double positive(const std::string& key, double fallback) {
+    auto v = number(key);
+    if (v && !(*v > 0 && std::isfinite(*v))) fail(key, "must be a positive finite number");
+    return v.value_or(fallback);
+  }
+  double non_negative(const std::string& key, double fallback) {
+    auto v = number(key);
+    if (v && !(*v >= 0 && std::isfinite(*v))) fail(key, "must be >= 0");
+    return v.value_or(fallback);
+  }
+  void finish() const {
+    for (const auto& [k, v] : t_) {
+      const std::string key(k.str());
+      if (!seen_.count(key)) {
+        throw ConfigError(where(file_, k.source()) + ": [" + name_ + "] " + key +
+                          ": unknown key (run `sid schema` for the list)");
+      }
+    }
+  }
+
+ private:
+  static std::string type_name(const toml::node& n) {
+    switch (n.type()) {
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer: return "an integer";
+      case toml::node_type::floating_point: return "a float";
+      case toml::node_type::boolean: return "a boolean";
+      case toml::node_type::array: return "an array";
+      case toml::node_type::table: return "a table";
+      default: return "a date/time";
+    }
+  }
+  const toml::table& t_;
+  std::string name_, file_;
+  std::set<std::string> seen_;
+};
+
+const toml::table* sub_table(const toml::table& root, const std::string& name, const std::string& file) {
+  const toml::node* n = root.get(name);
+  if (!n) return nullptr;
+  if (!n->is_table()) throw ConfigError(where(file, n->source()) + ": [" + name + "] must be a table");
+  return n->as_table();
+}
+
+std::vector<const toml::table*> table_array(const toml::table& root, const std::string& name,
+                                            const std::string& file) {
+  std::vector<const toml::table*> out;
+  const toml::node* n = root.get(name);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a || !a->is_array_of_tables())
+    throw ConfigError(where(file, n->source()) + ": " + name + " must be written [[" + name + "]]");
+  for (const auto& e : *a) out.push_back(e.as_table());
+  return out;
+}
+
+std::array<double, 6> region_of(TableReader& r, const std::string& key, const std::vector<double>& v) {
+  std::array<double, 6> b{};
+  for (int k = 0; k < 6; ++k) b[k] = v[k];
+  for (int a = 0; a < 3; ++a)
+    if (!(b[2 * a] < b[2 * a + 1])) r.fail(key, "each lower bound must be below its upper bound");
+  return b;
+}
+
+}  // namespace
+
+RunConfig load_config(const std::string& path) {
+  RunConfig c;
+  c.path = path;
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream o;
+    o << path << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
+    throw ConfigError(o.str());
+  } catch (const std::exception& e) {
+    throw ConfigError(path + ": cannot read: " + e.what());
+  }
+  const std::set<std::string> known = {"domain", "species", "interaction", "run", "generate", "set"};
+  for (const auto& [k, v] : root)
+    if (!known.count(std::string(k.str())))
+      throw ConfigError(where(path, k.source()) + ": " + std::string(k.str()) +
+                        ": unknown table or key at top level (tables: domain, species, interaction, run, "
+                        "generate, set)");
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+
+  // [[species]]
+  for (const toml::table* t : table_array(root, "species", path)) {
+    TableReader r(*t, "species", path);
+    Species s;
+    auto name = r.string("name");
+    if (!name || name->empty()) r.fail("name", "every [[species]] needs a name");
+    s.name = *name;
+    for (const auto& o : c.species)
+      if (o.name == s.name) r.fail("name", "duplicate species name '" + s.name + "'");
+    s.radius = r.positive("radius", s.radius);
+    s.density = r.positive("density", s.density);
+    s.youngs_modulus = r.positive("youngs_modulus", s.youngs_modulus);
+    if (auto nu = r.number("poisson_ratio")) {
+      if (!(*nu > -1.0 && *nu < 0.5)) r.fail("poisson_ratio", "must lie in (-1, 0.5)");
+      s.poisson_ratio = *nu;
+    }
+    r.finish();
+    c.species.push_back(s);
+  }
+  if (c.species.empty()) c.species.push_back(Species{"base"});
+  if (c.species.size() > 3)
+    throw ConfigError(path + ": at most 3 [[species]] are supported (got " + std::to_string(c.species.size()) + ")");
+  auto species_index = [&](TableReader& r, const std::string& key, const std::string& name) {
+    for (std::size_t k = 0; k < c.species.size(); ++k)
+      if (c.species[k].name == name) return static_cast<int>(k);
+    r.fail(key, "no [[species]] named '" + name + "'");
+  };
+
+  // [interaction]
+  if (const toml::table* t = sub_table(root, "interaction", path)) {
+    TableReader r(*t, "interaction", path);
+    InteractionParams& ip = c.interaction;
+    if (auto e = r.number("restitution")) {
+      if (!(*e > 0.05 && *e <= 1.0)) r.fail("restitution", "must lie in (0.05, 1] (LIGGGHTS' range)");
+      ip.restitution = *e;
+    }
+    ip.friction = r.non_negative("friction", ip.friction);
+    ip.rolling_friction = r.non_negative("rolling_friction", ip.rolling_friction);
+    ip.rolling_damping = r.non_negative("rolling_damping", ip.rolling_damping);
+    ip.cohesion_energy_density = r.non_negative("cohesion_energy_density", ip.cohesion_energy_density);
+    ip.torsion = r.boolean("torsion").value_or(ip.torsion);
+    r.finish();
+  }
+
+  // [domain]
+  Domain& d = c.sim.domain;
+  if (const toml::table* t = sub_table(root, "domain", path)) {
+    TableReader r(*t, "domain", path);
+    Vec3 origin = Vec3::Zero();
+    if (auto o = r.numbers("origin", 3)) origin = Vec3((*o)[0], (*o)[1], (*o)[2]);
+    d.lo = origin;
+    const char* keys[3] = {"length", "width", "height"};
+    for (int a = 0; a < 3; ++a)
+      if (auto v = r.number(keys[a])) {
+        if (!(*v > 0)) r.fail(keys[a], "must be positive");
+        d.hi[a] = origin[a] + *v;
+        c.box_given[a] = true;
+      }
+    d.periodic[0] = r.boolean("periodic_x").value_or(false);
+    d.periodic[1] = r.boolean("periodic_y").value_or(true);
+    d.periodic[2] = r.boolean("periodic_z").value_or(false);
+    if (auto w = r.strings("walls")) {
+      for (const auto& name : *w) {
+        const bool ok = name.size() == 3 && name[0] >= 'x' && name[0] <= 'z' &&
+                        (name.substr(1) == "lo" || name.substr(1) == "hi");
+        if (!ok) r.fail("walls", "unknown wall '" + name + "' (use xlo, xhi, ylo, yhi, zlo, zhi)");
+        if (d.periodic[name[0] - 'x']) r.fail("walls", "wall '" + name + "' lies on a periodic axis");
+      }
+      c.sim.walls = *w;
+    } else {
+      // Default channel walls, minus those on periodic axes.
+      std::vector<std::string> ws;
+      for (const auto& name : c.sim.walls)
+        if (!d.periodic[name[0] - 'x']) ws.push_back(name);
+      c.sim.walls = ws;
+    }
+    if (auto ws = r.string("wall_species")) {
+      c.wall_species = *ws;
+      c.sim.wall_species = species_index(r, "wall_species", *ws);
+    }
+    if (const toml::node* g = t->get("gravity"); g && (g->is_integer() || g->is_floating_point())) {
+      const double gz = r.number("gravity").value();
+      c.sim.gravity = Vec3(0, 0, -gz);
+    } else if (auto gv = r.numbers("gravity", 3)) {
+      c.sim.gravity = Vec3((*gv)[0], (*gv)[1], (*gv)[2]);
+    }
+    r.finish();
+  }
+
+  // [run]
+  const toml::table* run = sub_table(root, "run", path);
+  if (!run) throw ConfigError(path + ": missing [run] table (at least [run] steps = N)");
+  {
+    TableReader r(*run, "run", path);
+    auto steps = r.integer("steps");
+    if (!steps) throw ConfigError(where(path, run->source()) + ": [run] steps: missing value (required)");
+    if (*steps < 0) r.fail("steps", "must be >= 0");
+    c.steps = static_cast<std::uint64_t>(*steps);
+    c.sim.dt = r.positive("timestep", c.sim.dt);
+    c.timestep_line = r.line("timestep");
+    if (auto s = r.number("skin")) {
+      if (!(*s > 0)) r.fail("skin", "must be positive");
+      c.sim.skin = *s;
+      c.skin_given = true;
+    }
+    if (auto ini = r.string("initial")) {
+      std::filesystem::path p(*ini);
+      if (p.is_relative()) p = base / p;
+      if (!std::filesystem::exists(p)) r.fail("initial", "file not found: " + p.string());
+      c.initial = p.string();
+    }
+    if (auto fd = r.string("final_dump")) {
+      if (fd->empty() || fd->find('/') != std::string::npos) r.fail("final_dump", "must be a plain file name");
+      c.final_dump = *fd;
+    }
+    if (auto v = r.number("impact_speed")) {
+      if (!(*v > 0)) r.fail("impact_speed", "must be positive");
+      c.impact_speed = *v;
+    }
+    if (auto lp = r.string("lost_particles")) {
+      if (*lp == "error") c.sim.lost = LostPolicy::kError;
+      else if (*lp == "delete") c.sim.lost = LostPolicy::kDelete;
+      else r.fail("lost_particles", "must be \"error\" or \"delete\"");
+    }
+    if (auto te = r.integer("thermo_every")) {
+      if (*te < 1) r.fail("thermo_every", "must be >= 1");
+      c.thermo_every = static_cast<std::uint64_t>(*te);
+    }
+    c.progress_seconds = r.positive("progress_seconds", c.progress_seconds);
+    r.finish();
+  }
+
+  // [generate]
+  if (const toml::table* t = sub_table(root, "generate", path)) {
+    TableReader r(*t, "generate", path);
+    GeneratorSpec g;
+    g.pattern = r.string("pattern").value_or("random");
+    if (g.pattern != "random" && g.pattern != "cubic" && g.pattern != "chain")
+      r.fail("pattern", "must be random, cubic or chain");
+    if (auto s = r.string("species")) g.species = species_index(r, "species", *s);
+    auto count = r.integer("count");
+    if (count && *count < 0) r.fail("count", "must be >= 0");
+    if (!count && g.pattern != "cubic")
+      throw ConfigError(where(path, t->source()) + ": [generate] count: missing value (required for " +
+                        g.pattern + ")");
+    g.count = count.value_or(0);
+    if (auto reg = r.numbers("region", 6)) g.region = region_of(r, "region", *reg);
+    else g.region = {d.lo[0], d.hi[0], d.lo[1], d.hi[1], d.lo[2], d.hi[2]};
+    g.spacing = r.non_negative("spacing", 0);
+    if (auto s = r.integer("seed")) g.seed = static_cast<std::uint64_t>(*s);
+    if (auto v = r.numbers("velocity", 3)) g.velocity = Vec3((*v)[0], (*v)[1], (*v)[2]);
+    r.finish();
+    c.generate = g;
+  }
+  if (c.generate && !c.initial.empty())
+    throw ConfigError(path + ": give either [run] initial or [generate], not both");
+  if (!c.generate && c.initial.empty())
+    throw ConfigError(path + ": no particles: set [run] initial = \"bed.data\" or add a [generate] table");
+  if (c.generate)
+    for (int a = 0; a < 3; ++a)
+      if (!c.box_given[a])
+        throw ConfigError(path + ": [domain] " + std::string(a == 0 ? "length" : a == 1 ? "width" : "height") +
+                          ": missing value (required with [generate])");
+
+  // [[set]]
+  for (const toml::table* t : table_array(root, "set", path)) {
+    TableReader r(*t, "set", path);
+    SetOp op;
+    op.ids = r.integers("ids");
+    if (auto reg = r.numbers("region", 6)) op.region = region_of(r, "region", *reg);
+    if (auto v = r.numbers("velocity", 3)) op.velocity = Vec3((*v)[0], (*v)[1], (*v)[2]);
+    if (auto v = r.numbers("omega", 3)) op.omega = Vec3((*v)[0], (*v)[1], (*v)[2]);
+    op.frozen = r.boolean("frozen");
+    r.finish();
+    c.sets.push_back(op);
+  }
+  return c;
+}
+
+double hertz_contact_time(double m_eff, double E_eff, double R_eff, double V) {
+  const double C_H = 2.9432752;  // 2 * int_0^1 dx / sqrt(1 - x^{5/2})
+  const double delta_max = std::pow(15.0 * m_eff * V * V / (16.0 * E_eff * std::sqrt(R_eff)), 0.4);
+  return C_H * delta_max / V;
+}
+
+std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r_min, double speed) {
+  double tau = 1e300;
+  const int n = mt.species_count();
+  for (int a = 0; a < n; ++a) {
+    const double Ra = r_min > 0 ? r_min : mt.species(a).radius;
+    const double ma = 4.0 / 3.0 * M_PI * Ra * Ra * Ra * mt.species(a).density;
+    for (int b = 0; b < n; ++b) {
+      const double Rb = r_min > 0 ? r_min : mt.species(b).radius;
+      const double mb = 4.0 / 3.0 * M_PI * Rb * Rb * Rb * mt.species(b).density;
+      tau = std::min(tau, hertz_contact_time(ma * mb / (ma + mb), mt.pair(a, b).E_eff, Ra * Rb / (Ra + Rb), speed));
+    }
+    tau = std::min(tau, hertz_contact_time(ma, mt.pair(a, c.sim.wall_species).E_eff, Ra, speed));
+  }
+  const double ratio = c.sim.dt / tau;
+  std::ostringstream o;
+  o.precision(4);
+  o << c.path << ":" << c.timestep_line << ": [run] timestep: dt = " << c.sim.dt << " s is " << 100 * ratio
+    << " % of the Hertz contact time " << tau << " s at impact speed " << speed << " m/s";
+  if (ratio > 0.02) throw ConfigError(o.str() + " (limit 2 %)");
+  if (ratio > 0.01) return "warning: " + o.str() + " (above 1 %)";
+  return {};
+}
+
+std::string config_echo(const RunConfig& c) {
+  toml::table root;
+  const Domain& d = c.sim.domain;
+  toml::array walls;
+  for (const auto& w : c.sim.walls) walls.push_back(w);
+  root.insert("domain", toml::table{{"origin", toml::array{d.lo[0], d.lo[1], d.lo[2]}},
+                                    {"length", d.length(0)}, {"width", d.length(1)}, {"height", d.length(2)},
+                                    {"periodic_x", d.periodic[0]}, {"periodic_y", d.periodic[1]},
+                                    {"periodic_z", d.periodic[2]}, {"walls", walls},
+                                    {"wall_species", c.species[c.sim.wall_species].name},
+                                    {"gravity", toml::array{c.sim.gravity[0], c.sim.gravity[1], c.sim.gravity[2]}}});
+  toml::array sp;
+  for (const auto& s : c.species)
+    sp.push_back(toml::table{{"name", s.name}, {"radius", s.radius}, {"density", s.density},
+                             {"youngs_modulus", s.youngs_modulus}, {"poisson_ratio", s.poisson_ratio}});
+  root.insert("species", sp);
+  const InteractionParams& ip = c.interaction;
+  root.insert("interaction", toml::table{{"restitution", ip.restitution}, {"friction", ip.friction},
+                                         {"rolling_friction", ip.rolling_friction},
+                                         {"rolling_damping", ip.rolling_damping},
+                                         {"cohesion_energy_density", ip.cohesion_energy_density},
+                                         {"torsion", ip.torsion}});
+  toml::table run{{"timestep", c.sim.dt}, {"steps", static_cast<std::int64_t>(c.steps)}, {"skin", c.sim.skin},
+                  {"final_dump", c.final_dump}, {"impact_speed", c.impact_speed},
+                  {"lost_particles", c.sim.lost == LostPolicy::kError ? "error" : "delete"},
+                  {"thermo_every", static_cast<std::int64_t>(c.thermo_every)},
+                  {"progress_seconds", c.progress_seconds}};
+  if (!c.initial.empty()) run.insert("initial", std::filesystem::absolute(c.initial).string());
+  root.insert("run", run);
+  if (c.generate) {
+    const GeneratorSpec& g = *c.generate;
+    root.insert("generate", toml::table{{"pattern", g.pattern}, {"species", c.species[g.species].name},
+                                        {"count", g.count},
+                                        {"region", toml::array{g.region[0], g.region[1], g.region[2], g.region[3],
+                                                               g.region[4], g.region[5]}},
+                                        {"spacing", g.spacing}, {"seed", static_cast<std::int64_t>(g.seed)},
+                                        {"velocity", toml::array{g.velocity[0], g.velocity[1], g.velocity[2]}}});
+  }
+  toml::array sets;
+  for (const auto& op : c.sets) {
+    toml::table t;
+    if (op.ids) {
+      toml::array a;
+      for (auto i : *op.ids) a.push_back(i);
+      t.insert("ids", a);
+    }
+    if (op.region) {
+      const auto& b = *op.region;
+      t.insert("region", toml::array{b[0], b[1], b[2], b[3], b[4], b[5]});
+    }
+    if (op.velocity) t.insert("velocity", toml::array{(*op.velocity)[0], (*op.velocity)[1], (*op.velocity)[2]});
+    if (op.omega) t.insert("omega", toml::array{(*op.omega)[0], (*op.omega)[1], (*op.omega)[2]});
+    if (op.frozen) t.insert("frozen", *op.frozen);
+    sets.push_back(t);
+  }
+  if (!sets.empty()) root.insert("set", sets);
+  std::ostringstream o;
+  o << "# sid effective configuration (defaults filled in), from " << c.path << "\n"
+    << toml::toml_formatter{root} << "\n";
+  return o.str();
+}
+
+}  // namespace sid

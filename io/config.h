@@ -1,0 +1,57 @@
+#pragma once
+// `sid run` configuration: a strict TOML file (toml++). Every key is declared in config_schema.cpp;
+// an unknown key, a wrong type, a missing value or a non-physical value is a ConfigError naming the file,
+// line and key.
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/generators.h"
+#include "app/simulation.h"
+#include "core/species.h"
+
+namespace sid {
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A LIGGGHTS-like `velocity set` / `fix freeze` applied to a group of particles before the run.
+struct SetOp {
+  std::optional<std::vector<std::int64_t>> ids;
+  std::optional<std::array<double, 6>> region;  // centre inside [xlo,xhi]x[ylo,yhi]x[zlo,zhi]
+  std::optional<Vec3> velocity, omega;
+  std::optional<bool> frozen;
+};
+
+struct RunConfig {
+  std::string path;                // the config file
+  SimulationSettings sim;          // domain (box filled from the data file if not given), walls, g, dt, skin
+  bool box_given[3] = {false, false, false};
+  std::vector<Species> species;
+  InteractionParams interaction;
+  std::uint64_t steps = 0;
+  std::string initial;             // resolved data-file path; empty when [generate] is used
+  std::optional<GeneratorSpec> generate;
+  std::vector<SetOp> sets;
+  std::string final_dump = "final.dump";
+  double impact_speed = 0;         // 0 = automatic
+  std::uint64_t thermo_every = 0;  // 0 = steps / 100
+  double progress_seconds = 5.0;
+  std::string wall_species;        // name; empty = first species
+  bool skin_given = false;
+  int timestep_line = 0;
+};
+
+// Parses and validates; physical checks that need the particles (time step) are in check_timestep.
+RunConfig load_config(const std::string& path);
+// Exact Hertz contact time (C_H delta_max / V) of two bodies approaching at V.
+double hertz_contact_time(double m_eff, double E_eff, double R_eff, double V);
+// Errors if dt > 2 % of the smallest Hertz contact time at `speed`, returns a warning text above 1 %.
+std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r_min, double speed);
+// TOML text of the effective configuration (defaults filled in).
+std::string config_echo(const RunConfig& c);
+
+}  // namespace sid

@@ -1,0 +1,31 @@
+#pragma once
+// LIGGGHTS/LAMMPS text dumps: `id type x y z vx vy vz fx fy fz omegax omegay omegaz radius`, full precision,
+// sorted by id. Readable by OVITO, LIGGGHTS' own tools and MATLAB scripts.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/simulation.h"
+
+namespace sid {
+
+struct DumpAtom {
+  std::int64_t id = 0;
+  int type = 1;
+  Vec3 x, v, f, w;
+  double radius = 0;
+};
+
+struct DumpFrame {
+  std::uint64_t timestep = 0;
+  Vec3 lo, hi;
+  std::string bounds = "ff pp ff";
+  std::vector<DumpAtom> atoms;  // sorted by id
+};
+
+DumpFrame dump_frame(const Simulation& sim);
+void write_dump(const std::string& path, const DumpFrame& frame);
+// Reads the first frame; columns are located by name, so LIGGGHTS dumps with any column order work.
+DumpFrame read_dump(const std::string& path);
+
+}  // namespace sid

@@ -1,0 +1,46 @@
+// sid command-line front end.
+#include <mpi.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/run_command.h"
+#include "io/config_schema.h"
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  CLI::App app{"sid: MPI-parallel soft-sphere DEM for granular solitary waves and surface dilation"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "sid 0.1.0");
+
+  sid::RunOptions ro;
+  CLI::App* run = app.add_subcommand("run", "run a simulation described by a TOML file");
+  run->add_option("config", ro.config, "configuration file (see `sid schema`)")->required()->check(CLI::ExistingFile);
+  run->add_option("-o,--output", ro.output_dir, "run directory (default: ./<config name>)");
+  run->add_flag("-q,--quiet", ro.quiet, "no progress lines");
+
+  CLI::App* schema = app.add_subcommand("schema", "print every configuration key with unit, default and meaning");
+
+  int rc = 0;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    rc = app.exit(e);
+    MPI_Finalize();
+    return rc;
+  }
+  if (*schema) {
+    std::cout << sid::schema_text();
+  } else if (*run) {
+    if (ranks > 1) {
+      std::cerr << "sid: error: this build runs on one rank; the slab decomposition across ranks is not in yet\n";
+      rc = 2;
+    } else {
+      rc = sid::run_command(ro);
+    }
+  }
+  MPI_Finalize();
+  return rc;
+}

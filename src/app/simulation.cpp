@@ -1,0 +1,179 @@
+#include "app/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace sid {
+
+Simulation::Simulation(SimulationSettings settings, MaterialTable materials)
+    : settings_(std::move(settings)), materials_(std::move(materials)) {
+  for (const auto& name : settings_.walls) {
+    if (name.size() != 3 || name[0] < 'x' || name[0] > 'z' || (name.substr(1) != "lo" && name.substr(1) != "hi"))
+      throw std::invalid_argument("unknown wall '" + name + "' (use xlo, xhi, ylo, yhi, zlo, zhi)");
+    if (settings_.domain.periodic[name[0] - 'x'])
+      throw std::invalid_argument("wall '" + name + "' on a periodic axis");
+    walls_.push_back(box_wall(name, settings_.domain, settings_.wall_species));
+  }
+  store_.set_wall_count(static_cast<int>(walls_.size()));
+}
+
+void Simulation::add_particle(std::int64_t id, int species, double radius, double density, const Vec3& x,
+                              const Vec3& v, const Vec3& w, bool frozen) {
+  if (store_.n_ghost() != 0) store_.clear_ghosts();
+  const double m = 4.0 / 3.0 * M_PI * radius * radius * radius * density;
+  store_.add_owned(id, species, radius, m, x, v, w, frozen ? kFrozen : 0);
+  ready_ = false;
+}
+
+double Simulation::max_radius() const {
+  double r = 0;
+  for (std::size_t i = 0; i < store_.n_owned(); ++i) r = std::max(r, store_.radius[i]);
+  return r;
+}
+
+void Simulation::setup() {
+  if (store_.n_ghost() != 0) store_.clear_ghosts();
+  for (std::size_t i = 0; i < store_.n_owned(); ++i) {
+    std::uint8_t& fl = store_.flags[i];
+    fl &= static_cast<std::uint8_t>(~kMover);
+    if ((fl & kFrozen) && !store_.v[i].isZero(0)) fl |= kMover;
+  }
+  range_ = 2.0 * max_radius() + settings_.skin;
+  const Domain& d = settings_.domain;
+  for (int a = 0; a < 3; ++a)
+    if (d.periodic[a] && d.length(a) < 2.0 * range_) {
+      std::ostringstream m;
+      m << "periodic length along " << char('x' + a) << " (" << d.length(a)
+        << " m) must be at least twice the pair cutoff + skin (" << 2 * range_ << " m)";
+      throw std::invalid_argument(m.str());
+    }
+  rebuild();
+  compute_forces(false);
+  ready_ = true;
+}
+
+void Simulation::check_lost() {
+  const Domain& d = settings_.domain;
+  std::vector<std::size_t> gone;
+  for (std::size_t i = 0; i < store_.n_owned(); ++i) {
+    bool out = false;
+    for (int a = 0; a < 3 && !out; ++a) {
+      if (d.periodic[a]) continue;
+      const double p = store_.x[i][a];
+      if (p < d.lo[a] || (p > d.hi[a] && !(a == 2 && settings_.open_top))) out = true;
+    }
+    if (!out) continue;
+    if (store_.mover(i)) {
+      ++c_.movers_removed;
+    } else if (settings_.lost == LostPolicy::kDelete) {
+      ++c_.lost;
+    } else {
+      std::ostringstream m;
+      m.precision(9);
+      const Vec3& x = store_.x[i];
+      const Vec3& v = store_.v[i];
+      m << "particle " << store_.id[i] << " left the domain at step " << c_.step << ": x = (" << x[0] << ", "
+        << x[1] << ", " << x[2] << ") m, v = (" << v[0] << ", " << v[1] << ", " << v[2]
+        << ") m/s (set [run] lost_particles = \"delete\" to remove such particles)";
+      throw LostParticleError(m.str());
+    }
+    gone.push_back(i);
+  }
+  store_.remove_owned(gone);
+}
+
+void Simulation::rebuild() {
+  nl_.save_histories(store_);
+  store_.clear_ghosts();
+  const Domain& d = settings_.domain;
+  // Wrap owned particles into the box along periodic axes.
+  for (std::size_t i = 0; i < store_.n_owned(); ++i)
+    for (int a = 0; a < 3; ++a) {
+      if (!d.periodic[a]) continue;
+      double& p = store_.x[i][a];
+      if (p < d.lo[a]) p += d.length(a);
+      else if (p >= d.hi[a]) p -= d.length(a);
+    }
+  check_lost();
+  // Grid over the box plus one interaction range on every side; the top follows the highest particle.
+  Vec3 lo = d.lo - Vec3::Constant(range_), hi = d.hi + Vec3::Constant(range_);
+  for (std::size_t i = 0; i < store_.n_owned(); ++i) hi[2] = std::max(hi[2], store_.x[i][2] + range_);
+  const CellGrid grid = CellGrid::covering(lo, hi, range_);
+  // Owned particles in cell order for cache locality.
+  {
+    std::vector<std::int64_t> cell(store_.n_owned());
+    for (std::size_t i = 0; i < cell.size(); ++i) cell[i] = grid.linear(grid.coords(store_.x[i]));
+    std::vector<std::size_t> perm(cell.size());
+    std::iota(perm.begin(), perm.end(), 0);
+    std::sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) {
+      return cell[a] != cell[b] ? cell[a] < cell[b] : store_.id[a] < store_.id[b];
+    });
+    store_.permute_owned(perm);
+  }
+  images_.build(store_, d, range_);
+  nl_.build(store_, d, grid, settings_.skin);
+  movers_.index(store_);
+  for (std::size_t i = 0; i < store_.size(); ++i) store_.x_at_build[i] = store_.x[i];
+  ++c_.rebuilds;
+}
+
+bool Simulation::needs_rebuild() const {
+  const double lim = 0.25 * settings_.skin * settings_.skin;
+  for (std::size_t i = 0; i < store_.n_owned(); ++i)
+    if (!store_.mover(i) && (store_.x[i] - store_.x_at_build[i]).squaredNorm() > lim) return true;
+  // Movers are checked against the box every step so that none travels far outside it.
+  const Domain& d = settings_.domain;
+  for (std::size_t i = 0; i < store_.n_owned(); ++i) {
+    if (!store_.mover(i)) continue;
+    for (int a = 0; a < 3; ++a)
+      if (!d.periodic[a] && (store_.x[i][a] < d.lo[a] || (store_.x[i][a] > d.hi[a] && a != 2))) return true;
+  }
+  return false;
+}
+
+void Simulation::compute_forces(bool update) {
+  c_.last = ForcePassStats{};
+  zero_forces(store_);
+  compute_pair_forces(store_, nl_, settings_.domain, materials_, settings_.dt, update, c_.last);
+  movers_.compute(store_, nl_, settings_.domain, materials_, settings_.dt, update, c_.last);
+  compute_wall_forces(store_, walls_, materials_, settings_.dt, update, c_.last);
+  add_gravity(store_, settings_.gravity);
+  apply_freeze(store_);
+}
+
+void Simulation::step() {
+  if (!ready_) setup();
+  const double dt = settings_.dt, dtf = 0.5 * dt;
+  const std::size_t n = store_.n_owned();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dtfm = dtf / store_.mass[i];
+    store_.v[i] += dtfm * store_.f[i];
+    store_.x[i] += dt * store_.v[i];
+    const double dtir = dtf / (0.4 * store_.mass[i] * store_.radius[i] * store_.radius[i]);
+    store_.w[i] += dtir * store_.t[i];
+  }
+  if (needs_rebuild()) rebuild();
+  else images_.update(store_);
+  compute_forces(true);
+  const std::size_t m = store_.n_owned();
+  for (std::size_t i = 0; i < m; ++i) {
+    const double dtfm = dtf / store_.mass[i];
+    store_.v[i] += dtfm * store_.f[i];
+    const double dtir = dtf / (0.4 * store_.mass[i] * store_.radius[i] * store_.radius[i]);
+    store_.w[i] += dtir * store_.t[i];
+  }
+  ++c_.step;
+  c_.time = static_cast<double>(c_.step) * dt;  // no drift from repeated addition
+}
+
+void Simulation::run(std::uint64_t n, const std::function<void(const Simulation&)>& each) {
+  if (!ready_) setup();
+  for (std::uint64_t k = 0; k < n; ++k) {
+    step();
+    if (each) each(*this);
+  }
+}
+
+}  // namespace sid

@@ -1,0 +1,92 @@
+#pragma once
+// The time-stepping engine on one rank: velocity Verlet as LIGGGHTS nve/sphere, Verlet-list rebuilds with
+// history carry-over, periodic images, walls, gravity, freeze, kinematic movers.
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/domain.h"
+#include "core/material_table.h"
+#include "core/particle_store.h"
+#include "decomposition/periodic_images.h"
+#include "neighbor/neighbor_list.h"
+#include "physics/force_compute.h"
+#include "physics/walls.h"
+
+namespace sid {
+
+enum class LostPolicy { kError, kDelete };
+
+struct SimulationSettings {
+  Domain domain;
+  std::vector<std::string> walls = {"xlo", "xhi", "zlo"};  // primitive planes on box faces
+  int wall_species = 0;                                    // walls are made of this species
+  Vec3 gravity = Vec3(0, 0, -1.625);
+  double dt = 1e-6;
+  double skin = 6.25e-4;
+  LostPolicy lost = LostPolicy::kError;
+  bool open_top = true;  // the box top is a free surface: particles may rise above hi.z
+};
+
+// Raised when a particle leaves the domain under LostPolicy::kError.
+struct LostParticleError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct StepCounters {
+  std::uint64_t step = 0;
+  double time = 0;
+  std::uint64_t rebuilds = 0;
+  std::uint64_t lost = 0;            // free/frozen particles removed (policy delete)
+  std::uint64_t movers_removed = 0;  // kinematic movers that left through a bounded face
+  ForcePassStats last;               // of the latest force pass
+};
+
+class Simulation {
+ public:
+  Simulation(SimulationSettings settings, MaterialTable materials);
+
+  ParticleStore& store() { return store_; }
+  const ParticleStore& store() const { return store_; }
+  const SimulationSettings& settings() const { return settings_; }
+  const MaterialTable& materials() const { return materials_; }
+  const std::vector<PlaneWall>& walls() const { return walls_; }
+  const NeighborList& neighbors() const { return nl_; }
+  const MoverContacts& mover_contacts() const { return movers_; }
+  const StepCounters& counters() const { return c_; }
+
+  // Adds an owned particle; mass from density. Valid before setup().
+  void add_particle(std::int64_t id, int species, double radius, double density, const Vec3& x,
+                    const Vec3& v = Vec3::Zero(), const Vec3& w = Vec3::Zero(), bool frozen = false);
+  // Classifies movers, builds ghosts and lists, and computes the t = 0 forces (LIGGGHTS setup).
+  void setup();
+  // One velocity-Verlet step.
+  void step();
+  // Runs n steps, calling `each` after every step when set.
+  void run(std::uint64_t n, const std::function<void(const Simulation&)>& each = {});
+  // Re-run setup after particles or flags were changed between stages.
+  void mark_dirty() { ready_ = false; }
+
+  double max_radius() const;
+
+ private:
+  void rebuild();
+  void compute_forces(bool update);
+  bool needs_rebuild() const;
+  void check_lost();
+
+  SimulationSettings settings_;
+  MaterialTable materials_;
+  std::vector<PlaneWall> walls_;
+  ParticleStore store_;
+  PeriodicImages images_;
+  NeighborList nl_;
+  MoverContacts movers_;
+  StepCounters c_;
+  double range_ = 0;  // pair cutoff + skin
+  bool ready_ = false;
+};
+
+}  // namespace sid

@@ -1,0 +1,50 @@
+#pragma once
+// Verlet half list in deterministic order, with per-pair contact history that survives rebuilds.
+//
+// Rows follow the ordering key (cell of the binned position, global id). A row holds the partners with a
+// larger key, ascending. Processing rows in order therefore adds every contribution to a particle in
+// ascending key of its partner, whatever the rank count. Pairs of two ghosts, two frozen particles, or
+// involving a mover are left out (movers are handled by MoverContacts).
+#include <cstdint>
+#include <vector>
+
+#include "core/domain.h"
+#include "core/particle_store.h"
+#include "neighbor/cell_grid.h"
+#include "physics/contact_law.h"
+
+namespace sid {
+
+// Identity of a contact independent of storage: ordered global ids plus relative periodic image.
+struct PairKey {
+  std::int64_t lo, hi;
+  std::int32_t code;  // packed (img_hi - img_lo) per axis
+  auto operator<=>(const PairKey&) const = default;
+};
+std::int32_t pack_image_code(const std::array<std::int8_t, 3>& a, const std::array<std::int8_t, 3>& b);
+
+class NeighborList {
+ public:
+  // Rows and entries.
+  std::vector<std::int32_t> row_particle;  // particle of each row
+  std::vector<std::int32_t> row_start;     // CSR offsets, rows + 1
+  std::vector<std::int32_t> partner;       // second particle of each entry
+  std::vector<ContactHistory> history;     // per entry, oriented from the lower to the higher global id
+
+  // Binning of the last build (also used to find movers' partners).
+  CellGrid grid;
+  std::vector<std::int32_t> cell_start;  // into `binned`, size cells + 1
+  std::vector<std::int32_t> binned;      // particle indices sorted by (cell, id)
+
+  // Builds the list for all non-mover particles of `s` (owned and ghost). `skin` widens the pair cutoff.
+  // Histories of pairs present before are carried over by PairKey.
+  void build(const ParticleStore& s, const Domain& d, const CellGrid& g, double skin);
+  // Saves current non-empty histories by PairKey (call before the store is reordered).
+  void save_histories(const ParticleStore& s);
+  std::size_t pairs() const { return partner.size(); }
+
+ private:
+  std::vector<std::pair<PairKey, ContactHistory>> saved_;
+};
+
+}  // namespace sid

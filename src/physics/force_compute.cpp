@@ -1,0 +1,151 @@
+#include "physics/force_compute.h"
+
+#include <algorithm>
+
+#include "decomposition/periodic_images.h"
+#include "physics/contact_law.h"
+
+namespace sid {
+
+namespace {
+
+inline ContactBody body(const ParticleStore& s, std::size_t i) {
+  return ContactBody{s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], s.frozen(i)};
+}
+
+// Canonical contact of particles i (lower id) and j: j is placed at its image relative to i, so every
+// copy of this contact (periodic duplicate, other rank) computes the same bits.
+inline bool canonical_contact(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d,
+                              const MaterialTable& mt, double dt, bool update, ContactHistory& h,
+                              ContactOutput& out) {
+  ContactBody bi = body(s, i), bj = body(s, j);
+  for (int a = 0; a < 3; ++a) {
+    const int code = s.img[j][a] - s.img[i][a];
+    if (code != 0) bj.x[a] += code * d.length(a);
+  }
+  const double rs = bi.radius + bj.radius;
+  if ((bi.x - bj.x).squaredNorm() >= rs * rs) {
+    if (!h.empty()) h.clear();
+    return false;
+  }
+  return pair_contact(bi, bj, mt.pair(s.species[i], s.species[j]), mt.interaction().torsion, dt, h, out, update);
+}
+
+inline void accumulate(ParticleStore& s, std::size_t i, std::size_t j, const ContactOutput& out,
+                       ForcePassStats& st) {
+  s.f[i] += out.force_i;
+  s.f[j] -= out.force_i;
+  s.t[i] += out.torque_i;
+  s.t[j] += out.torque_j;
+  ++st.contacts;
+  st.max_overlap_ratio = std::max(st.max_overlap_ratio, out.overlap / std::min(s.radius[i], s.radius[j]));
+}
+
+}  // namespace
+
+void zero_forces(ParticleStore& s) {
+  std::fill(s.f.begin(), s.f.end(), Vec3::Zero());
+  std::fill(s.t.begin(), s.t.end(), Vec3::Zero());
+}
+
+void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
+                         bool update, ForcePassStats& st) {
+  const std::size_t rows = nl.row_particle.size();
+  ContactOutput out;
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::int32_t a = nl.row_particle[r];
+    for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
+      const std::int32_t b = nl.partner[k];
+      const bool ab = s.id[a] < s.id[b];
+      const std::size_t i = ab ? a : b, j = ab ? b : a;
+      if (canonical_contact(s, i, j, d, mt, dt, update, nl.history[k], out)) accumulate(s, i, j, out, st);
+    }
+  }
+}
+
+void MoverContacts::index(const ParticleStore& s) {
+  movers_.clear();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.mover(i)) movers_.push_back(static_cast<std::int32_t>(i));
+  std::sort(movers_.begin(), movers_.end(), [&](std::int32_t a, std::int32_t b) {
+    return s.id[a] != s.id[b] ? s.id[a] < s.id[b] : s.img[a] < s.img[b];
+  });
+}
+
+void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Domain& d, const MaterialTable& mt,
+                            double dt, bool update, ForcePassStats& st) {
+  const CellGrid& g = nl.grid;
+  ContactOutput out;
+  for (std::int32_t m : movers_) {
+    const auto c = g.coords(image_position(s, m, d));
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= g.dims[0] || cy >= g.dims[1] || cz >= g.dims[2]) continue;
+          const std::int64_t lc = g.linear({cx, cy, cz});
+          for (std::int32_t q = nl.cell_start[lc]; q < nl.cell_start[lc + 1]; ++q) {
+            const std::int32_t b = nl.binned[q];
+            if (static_cast<std::size_t>(b) >= s.n_owned() || s.frozen(b)) continue;
+            const bool mb = s.id[m] < s.id[b];
+            const std::size_t i = mb ? m : b, j = mb ? b : m;
+            const PairKey key{s.id[i], s.id[j], pack_image_code(s.img[i], s.img[j])};
+            auto it = history_.find(key);
+            ContactHistory h = it != history_.end() ? it->second : ContactHistory{};
+            if (canonical_contact(s, i, j, d, mt, dt, update, h, out)) {
+              // Only the free particle's side counts: the mover is frozen (its force is discarded).
+              if (mb) {
+                s.f[b] -= out.force_i;
+                s.t[b] += out.torque_j;
+              } else {
+                s.f[b] += out.force_i;
+                s.t[b] += out.torque_i;
+              }
+              ++st.contacts;
+              history_[key] = h;
+            } else if (it != history_.end()) {
+              history_.erase(it);
+            }
+          }
+        }
+  }
+}
+
+void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, const MaterialTable& mt,
+                         double dt, bool update, ForcePassStats& st) {
+  const int nw = static_cast<int>(walls.size());
+  ContactOutput out;
+  for (int q = 0; q < nw; ++q) {
+    const PlaneWall& wall = walls[q];
+    for (std::size_t i = 0; i < s.n_owned(); ++i) {
+      ContactHistory& h = s.wall_history[i * nw + q];
+      const double dist = (s.x[i] - wall.point).dot(wall.normal);
+      if (dist >= s.radius[i]) {
+        if (!h.empty()) h.clear();
+        continue;
+      }
+      if (s.frozen(i)) continue;  // force would be zeroed by freeze anyway
+      if (wall_contact(body(s, i), wall.point, wall.normal, Vec3::Zero(), mt.pair(s.species[i], wall.species),
+                       dt, h, out, update)) {
+        s.f[i] += out.force_i;
+        s.t[i] += out.torque_i;
+        ++st.contacts;
+        st.max_overlap_ratio = std::max(st.max_overlap_ratio, out.overlap / s.radius[i]);
+      }
+    }
+  }
+}
+
+void add_gravity(ParticleStore& s, const Vec3& g) {
+  for (std::size_t i = 0; i < s.n_owned(); ++i) s.f[i] += s.mass[i] * g;
+}
+
+void apply_freeze(ParticleStore& s) {
+  for (std::size_t i = 0; i < s.n_owned(); ++i)
+    if (s.frozen(i)) {
+      s.f[i].setZero();
+      s.t[i].setZero();
+    }
+}
+
+}  // namespace sid

@@ -1,0 +1,44 @@
+#pragma once
+// Force passes over a ParticleStore: pairs (Verlet list), movers, walls, gravity, freeze.
+// Pure computation on local data; knows nothing about ranks.
+#include <map>
+#include <vector>
+
+#include "core/domain.h"
+#include "core/material_table.h"
+#include "core/particle_store.h"
+#include "neighbor/neighbor_list.h"
+#include "physics/walls.h"
+
+namespace sid {
+
+struct ForcePassStats {
+  std::size_t contacts = 0;     // touching pairs seen (ghost-side duplicates included)
+  double max_overlap_ratio = 0; // max delta / min(R_i, R_j)
+};
+
+// Contact history of kinematic movers against free particles, keyed by pair identity.
+class MoverContacts {
+ public:
+  // Lists mover entries (owned and images) in (id, image) order; call after every rebuild.
+  void index(const ParticleStore& s);
+  void compute(ParticleStore& s, const NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
+               bool update, ForcePassStats& st);
+  std::size_t active() const { return history_.size(); }
+  const std::map<PairKey, ContactHistory>& histories() const { return history_; }
+  std::map<PairKey, ContactHistory>& histories() { return history_; }
+
+ private:
+  std::vector<std::int32_t> movers_;
+  std::map<PairKey, ContactHistory> history_;
+};
+
+void zero_forces(ParticleStore& s);
+void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
+                         bool update, ForcePassStats& st);
+void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, const MaterialTable& mt,
+                         double dt, bool update, ForcePassStats& st);
+void add_gravity(ParticleStore& s, const Vec3& g);
+void apply_freeze(ParticleStore& s);
+
+}  // namespace sid
