@@ -29,6 +29,7 @@ void NeighborList::save_histories(const ParticleStore& s) {
 
 void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid& g, double skin) {
   grid = g;
+  this->skin = skin;
   const std::size_t n = s.size();
   // Bin every non-mover particle at its image position.
   std::vector<Vec3> pos(n);

@@ -33,6 +33,7 @@ class NeighborList {
 
   // Binning of the last build (also used to find movers' partners).
   CellGrid grid;
+  double skin = 0;
   std::vector<std::int32_t> cell_start;  // into `binned`, size cells + 1
   std::vector<std::int32_t> binned;      // particle indices sorted by (cell, id)
 

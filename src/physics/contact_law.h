@@ -96,16 +96,14 @@ inline void tangential_rolling(const Vec3& n, double Fn, double kt, double gt, d
 }
 }  // namespace detail
 
-// Particle-particle contact. n points from j to i. Returns false (and clears h) when not touching.
+// Particle-particle contact. n points from j to i. Returns false when not touching and leaves h alone:
+// how long a history outlives its contact is the caller's policy (pairs: while in the neighbor list).
 inline bool pair_contact(const ContactBody& bi, const ContactBody& bj, const PairConstants& pc, bool torsion,
                          double dt, ContactHistory& h, ContactOutput& out, bool update = true) {
   const Vec3 d = bi.x - bj.x;
   const double r2 = d.squaredNorm();
   const double Rs = bi.radius + bj.radius;
-  if (r2 >= Rs * Rs) {
-    h.clear();
-    return false;
-  }
+  if (r2 >= Rs * Rs) return false;
   const double r = std::sqrt(r2);
   const Vec3 n = d / r;
   const double delta = Rs - r;

@@ -24,10 +24,10 @@ inline bool canonical_contact(const ParticleStore& s, std::size_t i, std::size_t
     if (code != 0) bj.x[a] += code * d.length(a);
   }
   const double rs = bi.radius + bj.radius;
-  if ((bi.x - bj.x).squaredNorm() >= rs * rs) {
-    if (!h.empty()) h.clear();
-    return false;
-  }
+  // LIGGGHTS 3.8 keeps a pair's history after separation while the pair stays in the neighbor list
+  // (surfacesClose only runs inside contactDistanceMultiplier * radsum, which is 1): a re-forming contact
+  // resumes its old spring. Verified against liggghts 3.8.0 (docs/liggghts-semantics.md).
+  if ((bi.x - bj.x).squaredNorm() >= rs * rs) return false;
   return pair_contact(bi, bj, mt.pair(s.species[i], s.species[j]), mt.interaction().torsion, dt, h, out, update);
 }
 
@@ -104,7 +104,10 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
               ++st.contacts;
               history_[key] = h;
             } else if (it != history_.end()) {
-              history_.erase(it);
+              // Pair histories outlive separation (see canonical_contact); movers have no list, so a
+              // mover's history is dropped once the pair is farther apart than the list cutoff.
+              const double cut = s.radius[i] + s.radius[j] + nl.skin;
+              if ((image_position(s, i, d) - image_position(s, j, d)).squaredNorm() > cut * cut) history_.erase(it);
             }
           }
         }
