@@ -140,6 +140,7 @@ void Simulation::compute_forces(bool update) {
   movers_.compute(store_, nl_, settings_.domain, materials_, settings_.dt, update, c_.last);
   compute_wall_forces(store_, walls_, materials_, settings_.dt, update, c_.last);
   add_gravity(store_, settings_.gravity);
+  if (settings_.viscous > 0) add_viscous(store_, settings_.viscous);
   apply_freeze(store_);
 }
 

@@ -28,6 +28,7 @@ struct SimulationSettings {
   double skin = 6.25e-4;
   LostPolicy lost = LostPolicy::kError;
   bool open_top = true;  // the box top is a free surface: particles may rise above hi.z
+  double viscous = 0;    // LIGGGHTS fix viscous gamma (N s/m): F -= gamma v on free particles; settling only
 };
 
 // Raised when a particle leaves the domain under LostPolicy::kError.

@@ -143,6 +143,10 @@ void add_gravity(ParticleStore& s, const Vec3& g) {
   for (std::size_t i = 0; i < s.n_owned(); ++i) s.f[i] += s.mass[i] * g;
 }
 
+void add_viscous(ParticleStore& s, double gamma) {
+  for (std::size_t i = 0; i < s.n_owned(); ++i) s.f[i] -= gamma * s.v[i];
+}
+
 void apply_freeze(ParticleStore& s) {
   for (std::size_t i = 0; i < s.n_owned(); ++i)
     if (s.frozen(i)) {

@@ -39,6 +39,7 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
 void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, const MaterialTable& mt,
                          double dt, bool update, ForcePassStats& st);
 void add_gravity(ParticleStore& s, const Vec3& g);
+void add_viscous(ParticleStore& s, double gamma);
 void apply_freeze(ParticleStore& s);
 
 }  // namespace sid
