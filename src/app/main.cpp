@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/predict_command.h"
 #include "app/run_command.h"
 #include "io/config_schema.h"
 
@@ -23,6 +24,9 @@ int main(int argc, char** argv) {
 
   CLI::App* schema = app.add_subcommand("schema", "print every configuration key with unit, default and meaning");
 
+  sid::PredictOptions po;
+  CLI::App* predict = sid::add_predict_subcommand(app, po);
+
   int rc = 0;
   try {
     app.parse(argc, argv);
@@ -33,6 +37,8 @@ int main(int argc, char** argv) {
   }
   if (*schema) {
     std::cout << sid::schema_text();
+  } else if (*predict) {
+    rc = sid::predict_command(po);
   } else if (*run) {
     if (ranks > 1) {
       std::cerr << "sid: error: this build runs on one rank; the slab decomposition across ranks is not in yet\n";

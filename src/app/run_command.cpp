@@ -121,7 +121,7 @@ int run_command(const RunOptions& opt) {
       const EnergyReport e = energy_report(sim);
       const auto& c = sim.counters();
       thermo << c.step << "," << c.time << "," << e.kinetic_translational << "," << e.kinetic_rotational << ","
-             << e.elastic << "," << c.last.contacts << "," << c.last.max_overlap_ratio << "," << c.rebuilds
+             << e.elastic << "," << c.last.contacts << "," << e.max_overlap_ratio << "," << c.rebuilds
              << "\n";
     };
     write_thermo();
@@ -169,7 +169,7 @@ int run_command(const RunOptions& opt) {
         {"rotational_energy_J", e.kinetic_rotational},
         {"elastic_energy_J", e.elastic},
         {"contacts", c.last.contacts},
-        {"max_overlap_over_radius", c.last.max_overlap_ratio},
+        {"max_overlap_over_radius", e.max_overlap_ratio},
         {"impact_speed_for_dt_check_m_per_s", cfg.impact_speed},
         {"final_dump", cfg.final_dump},
     };

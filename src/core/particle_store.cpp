@@ -7,6 +7,8 @@ namespace sid {
 void ParticleStore::set_wall_count(int n) {
   n_walls = n;
   wall_history.assign(n_owned_ * n, ContactHistory{});
+  wall_touch.assign(n_owned_, 0);
+  if (n > 8) throw std::invalid_argument("at most 8 walls");
 }
 
 void ParticleStore::reserve(std::size_t n) {
@@ -23,12 +25,13 @@ std::size_t ParticleStore::add_owned(std::int64_t gid, int sp, double rad, doubl
   x.push_back(pos); v.push_back(vel); w.push_back(omega);
   f.push_back(Vec3::Zero()); t.push_back(Vec3::Zero()); x_at_build.push_back(pos);
   image_of.push_back(-1);
-  img.push_back({0, 0, 0});
+  img.push_back(ImageCode{});
   wall_history.resize(wall_history.size() + n_walls);
+  wall_touch.push_back(0);
   return n_owned_++;
 }
 
-std::size_t ParticleStore::add_ghost(std::size_t src, const std::array<std::int8_t, 3>& image) {
+std::size_t ParticleStore::add_ghost(std::size_t src, const ImageCode& image) {
   id.push_back(id[src]); species.push_back(species[src]); flags.push_back(flags[src]);
   radius.push_back(radius[src]); mass.push_back(mass[src]);
   x.push_back(x[src]); v.push_back(v[src]); w.push_back(w[src]);
@@ -57,7 +60,7 @@ void ParticleStore::permute_owned(const std::vector<std::size_t>& perm) {
   apply_perm(id, perm); apply_perm(species, perm); apply_perm(flags, perm);
   apply_perm(radius, perm); apply_perm(mass, perm);
   apply_perm(x, perm); apply_perm(v, perm); apply_perm(w, perm);
-  apply_perm(f, perm); apply_perm(t, perm); apply_perm(x_at_build, perm);
+  apply_perm(f, perm); apply_perm(t, perm); apply_perm(x_at_build, perm); apply_perm(wall_touch, perm);
   if (n_walls > 0) {
     std::vector<ContactHistory> wh(wall_history.size());
     for (std::size_t k = 0; k < perm.size(); ++k)
@@ -86,6 +89,7 @@ void ParticleStore::remove_owned(const std::vector<std::size_t>& sorted_indices)
   };
   shrink(id); shrink(species); shrink(flags); shrink(radius); shrink(mass);
   shrink(x); shrink(v); shrink(w); shrink(f); shrink(t); shrink(x_at_build); shrink(image_of); shrink(img);
+  shrink(wall_touch);
   if (n_walls > 0) {
     std::vector<ContactHistory> wh(keep.size() * n_walls);
     for (std::size_t k = 0; k < keep.size(); ++k)

@@ -3,12 +3,27 @@
 // Global ids are stable and travel with particles; everything per-particle lives here.
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "core/vec3.h"
 #include "physics/contact_law.h"
 
 namespace sid {
+
+// Periodic image code per axis (-1, 0, +1), padded to 4 bytes so equality is one integer compare.
+struct ImageCode {
+  std::array<std::int8_t, 4> c{0, 0, 0, 0};
+  std::int8_t operator[](int a) const { return c[a]; }
+  std::int8_t& operator[](int a) { return c[a]; }
+  std::uint32_t packed() const {
+    std::uint32_t v;
+    std::memcpy(&v, c.data(), 4);
+    return v;
+  }
+  friend bool operator==(const ImageCode& a, const ImageCode& b) { return a.packed() == b.packed(); }
+  friend bool operator<(const ImageCode& a, const ImageCode& b) { return a.c < b.c; }
+};
 
 enum ParticleFlag : std::uint8_t {
   kFrozen = 1,  // LIGGGHTS fix freeze: force and torque zeroed, still integrated
@@ -26,11 +41,12 @@ class ParticleStore {
   std::vector<Vec3> x_at_build;  // position at the last neighbor build (skin criterion)
   // One history slot per particle per wall, row-major [i * n_walls + k]. Owned particles only.
   std::vector<ContactHistory> wall_history;
+  std::vector<std::uint8_t> wall_touch;  // bit k set while touching wall k (its history may be non-zero)
   // For a ghost: index of the particle it copies (serial periodic images), else -1.
   std::vector<std::int32_t> image_of;
   // Periodic image code per axis (-1, 0, +1): the particle sits at x + img * L. x itself is always the
   // owner's unshifted position, so a contact seen through an image is computed bit for bit like the original.
-  std::vector<std::array<std::int8_t, 3>> img;
+  std::vector<ImageCode> img;
 
   int n_walls = 0;
 
@@ -45,7 +61,7 @@ class ParticleStore {
   std::size_t add_owned(std::int64_t gid, int sp, double rad, double m, const Vec3& pos, const Vec3& vel,
                         const Vec3& omega, std::uint8_t flag = 0);
   // Ghosts copy the kinematic state of their source; forces on them are never used.
-  std::size_t add_ghost(std::size_t src, const std::array<std::int8_t, 3>& image);
+  std::size_t add_ghost(std::size_t src, const ImageCode& image);
   void clear_ghosts();
   // Reorders owned particles by `perm` (new position k holds old perm[k]); ghosts must be cleared first.
   void permute_owned(const std::vector<std::size_t>& perm);

@@ -6,7 +6,7 @@
 
 namespace sid {
 
-std::int32_t pack_image_code(const std::array<std::int8_t, 3>& a, const std::array<std::int8_t, 3>& b) {
+std::int32_t pack_image_code(const ImageCode& a, const ImageCode& b) {
   std::int32_t c = 0;
   for (int k = 0; k < 3; ++k) c = c * 8 + (b[k] - a[k] + 4);
   return c;
@@ -22,7 +22,7 @@ void NeighborList::save_histories(const ParticleStore& s) {
   for (std::size_t r = 0; r + 1 < row_start.size(); ++r) {
     const std::int32_t a = row_particle[r];
     for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k)
-      if (!history[k].empty()) saved_.emplace_back(key_of(s, a, partner[k]), history[k]);
+      if (!history[k].empty()) saved_.emplace_back(key_of(s, a, partner_index(k)), history[k]);
   }
   std::sort(saved_.begin(), saved_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
 }
@@ -80,7 +80,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
             if (a_frozen && s.frozen(b)) continue;
             const double cut = s.radius[a] + s.radius[b] + skin;
             if ((pos[a] - pos[b]).squaredNorm() >= cut * cut) continue;
-            partner.push_back(b);
+            partner.push_back(static_cast<std::uint32_t>(b) | (s.id[b] < s.id[a] ? kLowerId : 0u));
           }
         }
       }
@@ -93,7 +93,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
     for (std::size_t r = 0; r < binned.size(); ++r) {
       const std::int32_t a = row_particle[r];
       for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k) {
-        const PairKey key = key_of(s, a, partner[k]);
+        const PairKey key = key_of(s, a, partner_index(k));
         auto it = std::lower_bound(saved_.begin(), saved_.end(), key,
                                    [](const auto& e, const PairKey& x) { return e.first < x; });
         if (it != saved_.end() && it->first == key) history[k] = it->second;

@@ -21,14 +21,18 @@ struct PairKey {
   std::int32_t code;  // packed (img_hi - img_lo) per axis
   auto operator<=>(const PairKey&) const = default;
 };
-std::int32_t pack_image_code(const std::array<std::int8_t, 3>& a, const std::array<std::int8_t, 3>& b);
+std::int32_t pack_image_code(const ImageCode& a, const ImageCode& b);
 
 class NeighborList {
  public:
   // Rows and entries.
   std::vector<std::int32_t> row_particle;  // particle of each row
   std::vector<std::int32_t> row_start;     // CSR offsets, rows + 1
-  std::vector<std::int32_t> partner;       // second particle of each entry
+  // Second particle of each entry; the top bit is set when that partner has the lower global id, so the
+  // force loop orients the canonical contact without loading ids.
+  std::vector<std::uint32_t> partner;
+  static constexpr std::uint32_t kLowerId = 0x80000000u;
+  std::int32_t partner_index(std::size_t k) const { return static_cast<std::int32_t>(partner[k] & ~kLowerId); }
   std::vector<ContactHistory> history;     // per entry, oriented from the lower to the higher global id
 
   // Binning of the last build (also used to find movers' partners).

@@ -6,6 +6,9 @@
 #include "core/material_table.h"
 #include "core/vec3.h"
 
+// The kernels are called per contact per step: force them inline into the force loops.
+#define SID_HOT_INLINE inline __attribute__((always_inline))
+
 namespace sid {
 
 // Per-contact memory: tangential spring displacement xi and rolling spring torque M_h, global frame.
@@ -56,63 +59,89 @@ inline double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)
 }
 
 namespace detail {
+// Scalar 3-vector helpers: the kernels run once per contact per step, and plain scalar code compiles to
+// about half the instructions of Eigen's 2+1-lane packets for 3-vectors.
+SID_HOT_INLINE double dot3(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+SID_HOT_INLINE void cross3(const double* a, const double* b, double* c) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
 // Tangential history (2.4) and EPSD rolling (2.5) shared by pair and wall contacts.
-// Returns Ft (force on i) and M (rolling torque: i gets -M, j gets +M); updates h.
-inline void tangential_rolling(const Vec3& n, double Fn, double kt, double gt, double kn, double R_eff,
-                               double I_r, const Vec3& vtr, Vec3 dw, bool torsion, const PairConstants& pc,
-                               double dt, bool update, ContactHistory& h, Vec3& Ft, Vec3& M) {
+// Computes Ft (force on i) and M (rolling torque: i gets -M, j gets +M); updates the history xi, Mh.
+SID_HOT_INLINE void tangential_rolling(const double* n, double Fn, double kt, double gt, double kn, double R_eff,
+                                       double I_r, const double* vtr, double* dw, bool torsion,
+                                       const PairConstants& pc, double dt, bool update, double* xi, double* Mh,
+                                       double* Ft, double* M) {
   const double absFn = std::fabs(Fn);
   // xi += v_tr dt, then projected onto the tangent plane (never rescaled, as LIGGGHTS does).
   // LIGGGHTS' setup force pass (update = false) leaves xi untouched.
   if (update) {
-    h.xi += vtr * dt;
-    h.xi -= h.xi.dot(n) * n;
+    for (int k = 0; k < 3; ++k) xi[k] += vtr[k] * dt;
+    const double rsht = dot3(xi, n);
+    for (int k = 0; k < 3; ++k) xi[k] -= rsht * n[k];
   }
-  Ft = -kt * h.xi;
-  const double shear = kt * h.xi.norm();
+  for (int k = 0; k < 3; ++k) Ft[k] = -kt * xi[k];
+  const double shear = kt * std::sqrt(dot3(xi, xi));
   const double cap = pc.friction * absFn;
   if (shear > cap) {
     if (shear != 0.0) {
-      Ft *= cap / shear;
-      if (update) h.xi = -Ft / kt;  // store the slid spring; no dashpot while sliding
+      const double ratio = cap / shear;
+      for (int k = 0; k < 3; ++k) Ft[k] *= ratio;
+      if (update)
+        for (int k = 0; k < 3; ++k) xi[k] = -Ft[k] / kt;  // store the slid spring; no dashpot while sliding
     } else {
-      Ft.setZero();
+      Ft[0] = Ft[1] = Ft[2] = 0.0;
     }
   } else {
-    Ft -= gt * vtr;  // dashpot under the cap, uncapped
+    for (int k = 0; k < 3; ++k) Ft[k] -= gt * vtr[k];  // dashpot under the cap, uncapped
   }
-  if (!torsion) dw -= dw.dot(n) * n;
+  if (!torsion) {
+    const double wn = dot3(dw, n);
+    for (int k = 0; k < 3; ++k) dw[k] -= wn * n[k];
+  }
   const double kr = rolling_stiffness(kn, pc.rolling_friction, R_eff);
-  M = h.Mh + (kr * dt) * dw;
-  const double mag = M.norm();
+  for (int k = 0; k < 3; ++k) M[k] = Mh[k] + (kr * dt) * dw[k];
+  const double mag = std::sqrt(dot3(M, M));
   const double mmax = absFn * R_eff * pc.rolling_friction;
   if (mag > mmax) {
-    M *= mmax / mag;
-    h.Mh = M;  // full mobilisation: no damping
+    const double factor = mmax / mag;
+    for (int k = 0; k < 3; ++k) Mh[k] = M[k] *= factor;  // full mobilisation: no damping
   } else {
-    h.Mh = M;
-    M += (pc.rolling_damping * 2.0 * std::sqrt(I_r * kr)) * dw;
+    const double cr = pc.rolling_damping * 2.0 * std::sqrt(I_r * kr);
+    for (int k = 0; k < 3; ++k) {
+      Mh[k] = M[k];
+      M[k] += cr * dw[k];
+    }
   }
 }
 }  // namespace detail
 
-// Particle-particle contact. n points from j to i. Returns false when not touching and leaves h alone:
-// how long a history outlives its contact is the caller's policy (pairs: while in the neighbor list).
-inline bool pair_contact(const ContactBody& bi, const ContactBody& bj, const PairConstants& pc, bool torsion,
-                         double dt, ContactHistory& h, ContactOutput& out, bool update = true) {
-  const Vec3 d = bi.x - bj.x;
-  const double r2 = d.squaredNorm();
-  const double Rs = bi.radius + bj.radius;
+// Particle-particle contact on raw state (the force loops call this). n points from j to i. Returns false
+// when not touching and leaves h alone: how long a history outlives its contact is the caller's policy
+// (pairs: while in the neighbor list).
+SID_HOT_INLINE bool pair_contact_state(const Vec3& xi, const Vec3& vi, const Vec3& wi, double Ri, double mi,
+                                       bool fi, const Vec3& xj, const Vec3& vj, const Vec3& wj, double Rj,
+                                       double mj, bool fj, const PairConstants& pc, bool torsion, double dt,
+                                       ContactHistory& h, ContactOutput& out, bool update = true) {
+  const double d[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
+  const double r2 = detail::dot3(d, d);
+  const double Rs = Ri + Rj;
   if (r2 >= Rs * Rs) return false;
   const double r = std::sqrt(r2);
-  const Vec3 n = d / r;
+  const double rinv = 1.0 / r;
+  const double n[3] = {d[0] * rinv, d[1] * rinv, d[2] * rinv};
   const double delta = Rs - r;
-  const double ci = bi.radius - 0.5 * delta, cj = bj.radius - 0.5 * delta;
-  const double R_eff = bi.radius * bj.radius / Rs;
-  const double m_eff = effective_mass(bi.mass, bj.mass, bi.frozen, bj.frozen);
-  const Vec3 vrel = bi.v - bj.v;
-  const double vn = vrel.dot(n);
-  const Vec3 vtr = vrel - vn * n + n.cross(ci * bi.w + cj * bj.w);
+  const double ci = Ri - 0.5 * delta, cj = Rj - 0.5 * delta;
+  const double R_eff = Ri * Rj / Rs;
+  const double m_eff = effective_mass(mi, mj, fi, fj);
+  const double vrel[3] = {vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]};
+  const double vn = detail::dot3(vrel, n);
+  const double wsum[3] = {ci * wi[0] + cj * wj[0], ci * wi[1] + cj * wj[1], ci * wi[2] + cj * wj[2]};
+  double nxw[3];
+  detail::cross3(n, wsum, nxw);
+  const double vtr[3] = {vrel[0] - vn * n[0] + nxw[0], vrel[1] - vn * n[1] + nxw[1], vrel[2] - vn * n[2] + nxw[2]};
 
   const double sq = std::sqrt(R_eff * delta);
   const double Sn = 2.0 * pc.E_eff * sq, St = 8.0 * pc.G_eff * sq;
@@ -120,56 +149,86 @@ inline bool pair_contact(const ContactBody& bi, const ContactBody& bj, const Pai
   const double gn = pc.damping_factor * std::sqrt(Sn * m_eff);
   const double gt = pc.damping_factor * std::sqrt(St * m_eff);
   const double Fn = kn * delta - gn * vn;  // unclamped: may be attractive at the end of a damped contact
-  const double Fcoh = pc.cohesion != 0.0 ? -pc.cohesion * sjkr_area_pair(r, bi.radius, bj.radius) : 0.0;
+  const double Fcoh = pc.cohesion != 0.0 ? -pc.cohesion * sjkr_area_pair(r, Ri, Rj) : 0.0;
 
-  const double Ii = bi.mass * bi.radius * bi.radius, Ij = bj.mass * bj.radius * bj.radius;
+  const double Ii = mi * Ri * Ri, Ij = mj * Rj * Rj;
   const double I_r = 1.4 * Ii * Ij / (Ii + Ij);
-  Vec3 Ft, M;
-  detail::tangential_rolling(n, Fn, St, gt, kn, R_eff, I_r, vtr, bi.w - bj.w, torsion, pc, dt, update, h, Ft, M);
-
-  const Vec3 nxFt = n.cross(Ft);
-  out.force_i = (Fn + Fcoh) * n + Ft;
-  out.torque_i = -ci * nxFt - M;
-  out.torque_j = -cj * nxFt + M;
+  double dw[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
+  double Ft[3], M[3];
+  detail::tangential_rolling(n, Fn, St, gt, kn, R_eff, I_r, vtr, dw, torsion, pc, dt, update, h.xi.data(),
+                             h.Mh.data(), Ft, M);
+  double nxFt[3];
+  detail::cross3(n, Ft, nxFt);
+  const double fnc = Fn + Fcoh;
+  for (int k = 0; k < 3; ++k) {
+    out.force_i[k] = fnc * n[k] + Ft[k];
+    out.torque_i[k] = -ci * nxFt[k] - M[k];
+    out.torque_j[k] = -cj * nxFt[k] + M[k];
+  }
   out.normal_force = Fn;
   out.overlap = delta;
   return true;
 }
 
+// Particle-particle contact of two bodies (same law as pair_contact_state).
+inline bool pair_contact(const ContactBody& bi, const ContactBody& bj, const PairConstants& pc, bool torsion,
+                         double dt, ContactHistory& h, ContactOutput& out, bool update = true) {
+  return pair_contact_state(bi.x, bi.v, bi.w, bi.radius, bi.mass, bi.frozen, bj.x, bj.v, bj.w, bj.radius, bj.mass,
+                            bj.frozen, pc, torsion, dt, h, out, update);
+}
+
 // A plane wall of material pc (grain-wall constants), normal `nw` pointing into the domain, through point p.
-// Twisting is never resisted at walls (the authors' walls omit torsionTorque).
-inline bool wall_contact(const ContactBody& b, const Vec3& p, const Vec3& nw, const Vec3& v_wall,
-                         const PairConstants& pc, double dt, ContactHistory& h, ContactOutput& out,
-                         bool update = true) {
-  const double dist = (b.x - p).dot(nw);
-  if (dist >= b.radius) {
+// Twisting is never resisted at walls (the authors' walls omit torsionTorque). Clears h when not touching
+// (LIGGGHTS' wall model does).
+SID_HOT_INLINE bool wall_contact_state(const Vec3& x, const Vec3& v, const Vec3& w, double R, double m,
+                                       const Vec3& p, const Vec3& nw, const Vec3& v_wall, const PairConstants& pc,
+                                       double dt, ContactHistory& h, ContactOutput& out, bool update = true) {
+  const double dist = (x[0] - p[0]) * nw[0] + (x[1] - p[1]) * nw[1] + (x[2] - p[2]) * nw[2];
+  if (dist >= R) {
     h.clear();
     return false;
   }
-  const double delta = b.radius - dist;
-  const double ci = b.radius - 0.5 * delta;
-  const double R_eff = b.radius;
-  const Vec3 vrel = b.v - v_wall;
-  const double vn = vrel.dot(nw);
-  const Vec3 vtr = vrel - vn * nw + nw.cross(ci * b.w);
+  const double n[3] = {nw[0], nw[1], nw[2]};
+  const double delta = R - dist;
+  const double ci = R - 0.5 * delta;
+  const double R_eff = R;
+  const double vrel[3] = {v[0] - v_wall[0], v[1] - v_wall[1], v[2] - v_wall[2]};
+  const double vn = detail::dot3(vrel, n);
+  const double cw[3] = {ci * w[0], ci * w[1], ci * w[2]};
+  double nxw[3];
+  detail::cross3(n, cw, nxw);
+  const double vtr[3] = {vrel[0] - vn * n[0] + nxw[0], vrel[1] - vn * n[1] + nxw[1], vrel[2] - vn * n[2] + nxw[2]};
   const double sq = std::sqrt(R_eff * delta);
   const double Sn = 2.0 * pc.E_eff * sq, St = 8.0 * pc.G_eff * sq;
   const double kn = 4.0 / 3.0 * pc.E_eff * sq;
-  const double gn = pc.damping_factor * std::sqrt(Sn * b.mass);
-  const double gt = pc.damping_factor * std::sqrt(St * b.mass);
+  const double gn = pc.damping_factor * std::sqrt(Sn * m);
+  const double gt = pc.damping_factor * std::sqrt(St * m);
   const double Fn = kn * delta - gn * vn;
-  const double Fcoh = pc.cohesion != 0.0 ? -pc.cohesion * sjkr_area_wall(b.radius, delta) : 0.0;
-  const double I_r = 1.4 * b.mass * b.radius * b.radius;
+  const double Fcoh = pc.cohesion != 0.0 ? -pc.cohesion * sjkr_area_wall(R, delta) : 0.0;
+  const double I_r = 1.4 * m * R * R;
   // LIGGGHTS' surface model hands the rolling model w * c_i / (R - delta) for walls.
-  const Vec3 dw = (dist > 0.0 ? ci / dist : 1.0) * b.w;  // guard: centre behind the plane
-  Vec3 Ft, M;
-  detail::tangential_rolling(nw, Fn, St, gt, kn, R_eff, I_r, vtr, dw, false, pc, dt, update, h, Ft, M);
-  out.force_i = (Fn + Fcoh) * nw + Ft;
-  out.torque_i = -ci * nw.cross(Ft) - M;
-  out.torque_j.setZero();
+  const double lever = dist > 0.0 ? ci / dist : 1.0;  // guard: centre behind the plane
+  double dw[3] = {lever * w[0], lever * w[1], lever * w[2]};
+  double Ft[3], M[3];
+  detail::tangential_rolling(n, Fn, St, gt, kn, R_eff, I_r, vtr, dw, false, pc, dt, update, h.xi.data(),
+                             h.Mh.data(), Ft, M);
+  double nxFt[3];
+  detail::cross3(n, Ft, nxFt);
+  const double fnc = Fn + Fcoh;
+  for (int k = 0; k < 3; ++k) {
+    out.force_i[k] = fnc * n[k] + Ft[k];
+    out.torque_i[k] = -ci * nxFt[k] - M[k];
+    out.torque_j[k] = 0.0;
+  }
   out.normal_force = Fn;
   out.overlap = delta;
   return true;
+}
+
+inline bool wall_contact(const ContactBody& b, const Vec3& p, const Vec3& nw, const Vec3& v_wall,
+                         const PairConstants& pc, double dt, ContactHistory& h, ContactOutput& out,
+                         bool update = true) {
+  return wall_contact_state(b.x, b.v, b.w, b.radius, b.mass, p, nw, v_wall, pc, dt, h, out, update);
 }
 
 }  // namespace sid

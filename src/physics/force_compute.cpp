@@ -9,36 +9,27 @@ namespace sid {
 
 namespace {
 
-inline ContactBody body(const ParticleStore& s, std::size_t i) {
-  return ContactBody{s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], s.frozen(i)};
-}
-
 // Canonical contact of particles i (lower id) and j: j is placed at its image relative to i, so every
 // copy of this contact (periodic duplicate, other rank) computes the same bits.
-inline bool canonical_contact(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d,
-                              const MaterialTable& mt, double dt, bool update, ContactHistory& h,
-                              ContactOutput& out) {
-  ContactBody bi = body(s, i), bj = body(s, j);
+SID_HOT_INLINE bool canonical_contact(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d,
+                                      const MaterialTable& mt, double dt, bool update, ContactHistory& h,
+                                      ContactOutput& out) {
+  const PairConstants& pc = mt.pair(s.species[i], s.species[j]);
+  const bool torsion = mt.interaction().torsion;
+  if (s.img[i] == s.img[j]) [[likely]] {
+    // LIGGGHTS 3.8 keeps a pair's history after separation while the pair stays in the neighbor list
+    // (surfacesClose only runs inside contactDistanceMultiplier * radsum, which is 1): a re-forming contact
+    // resumes its old spring. Verified against liggghts 3.8.0 (docs/liggghts-semantics.md).
+    return pair_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], s.frozen(i), s.x[j], s.v[j], s.w[j],
+                              s.radius[j], s.mass[j], s.frozen(j), pc, torsion, dt, h, out, update);
+  }
+  Vec3 xj = s.x[j];
   for (int a = 0; a < 3; ++a) {
     const int code = s.img[j][a] - s.img[i][a];
-    if (code != 0) bj.x[a] += code * d.length(a);
+    if (code != 0) xj[a] += code * d.length(a);
   }
-  const double rs = bi.radius + bj.radius;
-  // LIGGGHTS 3.8 keeps a pair's history after separation while the pair stays in the neighbor list
-  // (surfacesClose only runs inside contactDistanceMultiplier * radsum, which is 1): a re-forming contact
-  // resumes its old spring. Verified against liggghts 3.8.0 (docs/liggghts-semantics.md).
-  if ((bi.x - bj.x).squaredNorm() >= rs * rs) return false;
-  return pair_contact(bi, bj, mt.pair(s.species[i], s.species[j]), mt.interaction().torsion, dt, h, out, update);
-}
-
-inline void accumulate(ParticleStore& s, std::size_t i, std::size_t j, const ContactOutput& out,
-                       ForcePassStats& st) {
-  s.f[i] += out.force_i;
-  s.f[j] -= out.force_i;
-  s.t[i] += out.torque_i;
-  s.t[j] += out.torque_j;
-  ++st.contacts;
-  st.max_overlap_ratio = std::max(st.max_overlap_ratio, out.overlap / std::min(s.radius[i], s.radius[j]));
+  return pair_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], s.frozen(i), xj, s.v[j], s.w[j],
+                            s.radius[j], s.mass[j], s.frozen(j), pc, torsion, dt, h, out, update);
 }
 
 }  // namespace
@@ -54,11 +45,26 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
   ContactOutput out;
   for (std::size_t r = 0; r < rows; ++r) {
     const std::int32_t a = nl.row_particle[r];
+    const Vec3 xa = s.x[a];
+    const double ra = s.radius[a];
+    const ImageCode ia = s.img[a];
     for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
-      const std::int32_t b = nl.partner[k];
-      const bool ab = s.id[a] < s.id[b];
-      const std::size_t i = ab ? a : b, j = ab ? b : a;
-      if (canonical_contact(s, i, j, d, mt, dt, update, nl.history[k], out)) accumulate(s, i, j, out, st);
+      const std::uint32_t e = nl.partner[k];
+      const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
+      // Cheap rejection of the ~2/3 of entries that are not touching (images: exact test in the kernel).
+      if (s.img[b] == ia) {
+        const double rs = ra + s.radius[b];
+        if ((xa - s.x[b]).squaredNorm() >= rs * rs) continue;
+      }
+      const bool swap = e & NeighborList::kLowerId;
+      const std::size_t i = swap ? b : a, j = swap ? a : b;
+      if (canonical_contact(s, i, j, d, mt, dt, update, nl.history[k], out)) {
+        s.f[i] += out.force_i;
+        s.f[j] -= out.force_i;
+        s.t[i] += out.torque_i;
+        s.t[j] += out.torque_j;
+        ++st.contacts;
+      }
     }
   }
 }
@@ -120,20 +126,23 @@ void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, 
   ContactOutput out;
   for (int q = 0; q < nw; ++q) {
     const PlaneWall& wall = walls[q];
+    const std::uint8_t bit = static_cast<std::uint8_t>(1u << q);
     for (std::size_t i = 0; i < s.n_owned(); ++i) {
-      ContactHistory& h = s.wall_history[i * nw + q];
       const double dist = (s.x[i] - wall.point).dot(wall.normal);
       if (dist >= s.radius[i]) {
-        if (!h.empty()) h.clear();
+        if (s.wall_touch[i] & bit) {  // LIGGGHTS' wall model forgets the contact once it separates
+          s.wall_history[i * nw + q].clear();
+          s.wall_touch[i] &= static_cast<std::uint8_t>(~bit);
+        }
         continue;
       }
       if (s.frozen(i)) continue;  // force would be zeroed by freeze anyway
-      if (wall_contact(body(s, i), wall.point, wall.normal, Vec3::Zero(), mt.pair(s.species[i], wall.species),
-                       dt, h, out, update)) {
+      s.wall_touch[i] |= bit;
+      if (wall_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], wall.point, wall.normal, Vec3::Zero(),
+                             mt.pair(s.species[i], wall.species), dt, s.wall_history[i * nw + q], out, update)) {
         s.f[i] += out.force_i;
         s.t[i] += out.torque_i;
         ++st.contacts;
-        st.max_overlap_ratio = std::max(st.max_overlap_ratio, out.overlap / s.radius[i]);
       }
     }
   }

@@ -13,8 +13,7 @@
 namespace sid {
 
 struct ForcePassStats {
-  std::size_t contacts = 0;     // touching pairs seen (ghost-side duplicates included)
-  double max_overlap_ratio = 0; // max delta / min(R_i, R_j)
+  std::size_t contacts = 0;  // touching pairs and wall contacts seen (ghost-side duplicates included)
 };
 
 // Contact history of kinematic movers against free particles, keyed by pair identity.
