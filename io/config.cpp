@@ -314,6 +314,7 @@ RunConfig load_config(const std::string& path) {
       else if (*lp == "delete") c.sim.lost = LostPolicy::kDelete;
       else r.fail("lost_particles", "must be \"error\" or \"delete\"");
     }
+    c.sim.movers_trigger_rebuild = r.boolean("movers_trigger_rebuild").value_or(false);
     if (auto te = r.integer("thermo_every")) {
       if (*te < 1) r.fail("thermo_every", "must be >= 1");
       c.thermo_every = static_cast<std::uint64_t>(*te);
@@ -423,6 +424,7 @@ std::string config_echo(const RunConfig& c) {
   toml::table run{{"timestep", c.sim.dt}, {"steps", static_cast<std::int64_t>(c.steps)}, {"skin", c.sim.skin},
                   {"final_dump", c.final_dump}, {"impact_speed", c.impact_speed},
                   {"lost_particles", c.sim.lost == LostPolicy::kError ? "error" : "delete"},
+                  {"movers_trigger_rebuild", c.sim.movers_trigger_rebuild},
                   {"thermo_every", static_cast<std::int64_t>(c.thermo_every)},
                   {"progress_seconds", c.progress_seconds}};
   if (!c.initial.empty()) run.insert("initial", std::filesystem::absolute(c.initial).string());

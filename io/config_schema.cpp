@@ -41,6 +41,8 @@ const std::vector<SchemaEntry>& config_schema() {
        "speed at which the time-step check evaluates the Hertz contact time"},
       {"run", "lost_particles", "string", "-", "error",
        "a particle leaving the box: \"error\" stops the run naming it, \"delete\" removes and counts it"},
+      {"run", "movers_trigger_rebuild", "bool", "-", "false",
+       "rebuild neighbor lists when a frozen mover moved skin/2, as LIGGGHTS does (for exact comparisons)"},
       {"run", "thermo_every", "integer", "steps", "steps / 100", "interval of thermo.csv rows"},
       {"run", "progress_seconds", "float", "s", "5", "wall-clock interval of progress lines"},
       {"generate", "pattern", "string", "-", "random", "random (non-overlapping), cubic (lattice), chain (along x)"},

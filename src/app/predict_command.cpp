@@ -21,6 +21,7 @@
 #include "theory/parameters.h"
 #include "theory/predictions.h"
 #include "theory/sound_speed.h"
+#include "theory/wavefront_force.h"
 
 namespace sid {
 
@@ -222,6 +223,7 @@ Json prediction_json(const Prediction& pr) {
   }
   for (const auto& f : fields())
     if (f.solution && !f.solution(pr)->value) notes.push_back(std::string(f.key) + ": " + f.solution(pr)->reason);
+  for (const auto& w : pr.warnings) notes.push_back("warning: " + w);
   j["notes"] = notes;
   return j;
 }
@@ -260,6 +262,7 @@ void print_prediction_text(const Prediction& pr, std::ostream& os) {
     os << "\nwhy some values are missing\n";
     for (const auto& r : reasons) os << "  " << r << "\n";
   }
+  for (const auto& w : pr.warnings) os << "\nwarning: " << w << "\n";
   os << "\nsummary: z_LD = "
      << (pr.z_LD.value ? format_number("%.3g cm", *pr.z_LD.value * 100) + " (" +
                              format_number("%.3g R", *pr.z_LD.value / pr.inputs.radius) + ")"
@@ -413,6 +416,9 @@ Table sweep_table(const std::vector<Prediction>& preds, const std::vector<Sweep>
             if (std::find(t.notes.begin(), t.notes.end(), note) == t.notes.end()) t.notes.push_back(note);
           }
         }
+    for (const auto& w : pr.warnings)
+      if (std::find(t.notes.begin(), t.notes.end(), "warning: " + w) == t.notes.end())
+        t.notes.push_back("warning: " + w);
     t.rows.push_back(std::move(row));
   }
   return t;
@@ -477,7 +483,7 @@ Table timestep_paper_table() {
                {"rho", "kg/m^3", "%.4g"},    {"R", "m", "%.4g"},
                {"v0", "m/s", "%.5g"},        {"dt", "s", "%.0e"},
                {"c_m", "m/s", "%.2f"},       {"c_m_printed", "m/s", "%.1f"},
-               {"tau_c", "s", "%.4e"},       {"tau_c_printed", "s", "%.4g"},
+               {"tau_c", "s", "%.4e"},       {"tau_c_printed", "s", "%.3e"},
                {"tau_c_hertz", "s", "%.4e"}, {"dt_over_tau_c", "%", "%.3f"},
                {"dt_over_tau_c_printed", "%", "%.3g"}, {"L_e", "mm/s", "%.3f"},
                {"L_e_printed", "mm/s", "%.4g"},         {"note", "", "%s"}};

@@ -122,7 +122,9 @@ void Simulation::rebuild() {
 bool Simulation::needs_rebuild() const {
   const double lim = 0.25 * settings_.skin * settings_.skin;
   for (std::size_t i = 0; i < store_.n_owned(); ++i)
-    if (!store_.mover(i) && (store_.x[i] - store_.x_at_build[i]).squaredNorm() > lim) return true;
+    if ((settings_.movers_trigger_rebuild || !store_.mover(i)) &&
+        (store_.x[i] - store_.x_at_build[i]).squaredNorm() > lim)
+      return true;
   // Movers are checked against the box every step so that none travels far outside it.
   const Domain& d = settings_.domain;
   for (std::size_t i = 0; i < store_.n_owned(); ++i) {

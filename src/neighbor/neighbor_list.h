@@ -34,6 +34,9 @@ class NeighborList {
   static constexpr std::uint32_t kLowerId = 0x80000000u;
   std::int32_t partner_index(std::size_t k) const { return static_cast<std::int32_t>(partner[k] & ~kLowerId); }
   std::vector<ContactHistory> history;     // per entry, oriented from the lower to the higher global id
+  // Per entry: touching at the last force pass. A separated pair keeps its history while it stays in the list
+  // (LIGGGHTS 3.8), but only touching pairs carry it across a rebuild.
+  std::vector<std::uint8_t> touching;
 
   // Binning of the last build (also used to find movers' partners).
   CellGrid grid;
@@ -44,7 +47,7 @@ class NeighborList {
   // Builds the list for all non-mover particles of `s` (owned and ghost). `skin` widens the pair cutoff.
   // Histories of pairs present before are carried over by PairKey.
   void build(const ParticleStore& s, const Domain& d, const CellGrid& g, double skin);
-  // Saves current non-empty histories by PairKey (call before the store is reordered).
+  // Saves the histories of touching pairs by PairKey (call before the store is reordered).
   void save_histories(const ParticleStore& s);
   std::size_t pairs() const { return partner.size(); }
 

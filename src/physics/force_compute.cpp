@@ -54,11 +54,16 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       // Cheap rejection of the ~2/3 of entries that are not touching (images: exact test in the kernel).
       if (s.img[b] == ia) {
         const double rs = ra + s.radius[b];
-        if ((xa - s.x[b]).squaredNorm() >= rs * rs) continue;
+        if ((xa - s.x[b]).squaredNorm() >= rs * rs) {
+          nl.touching[k] = 0;
+          continue;
+        }
       }
       const bool swap = e & NeighborList::kLowerId;
       const std::size_t i = swap ? b : a, j = swap ? a : b;
-      if (canonical_contact(s, i, j, d, mt, dt, update, nl.history[k], out)) {
+      const bool touch = canonical_contact(s, i, j, d, mt, dt, update, nl.history[k], out);
+      nl.touching[k] = touch;
+      if (touch) {
         s.f[i] += out.force_i;
         s.f[j] -= out.force_i;
         s.t[i] += out.torque_i;

@@ -55,6 +55,14 @@ Prediction predict(const Parameters& p) {
   out.R_c_high = with_coefficient(p, kScalingCoefficientSigma, critical_radius);
   out.z_LD_no_self_weight = loft_depth(p, {.self_weight = false, .cohesion = true});
   out.R_c_no_cohesion = critical_radius(p, {.self_weight = true, .cohesion = false});
+  // Eq. 12 treats the wavefront as compressing grains beyond their static overlap; deeper than that the
+  // cohesion difference changes sign and the balance no longer means what the paper intends.
+  if (out.z_LD.value) {
+    const double d0 = loft_balance(p, *out.z_LD.value).overlap_initial;
+    if (d0 > out.delta_m)
+      out.warnings.push_back("z_LD lies where the static overlap delta_0 exceeds the wavefront overlap delta_m: "
+                             "outside the assumptions of eq. 12");
+  }
   return out;
 }
 

@@ -35,6 +35,7 @@ struct Prediction {
   Solution R_c_low, R_c_high;
   Solution z_LD_no_self_weight;  // the convention of the paper's g rows
   Solution R_c_no_cohesion;      // the convention of the paper's R_c column
+  std::vector<std::string> warnings;  // where a result leaves the model's assumptions
 };
 
 // Requires validate(p) to be empty.
