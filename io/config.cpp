@@ -314,6 +314,10 @@ RunConfig load_config(const std::string& path) {
       else if (*lp == "delete") c.sim.lost = LostPolicy::kDelete;
       else r.fail("lost_particles", "must be \"error\" or \"delete\"");
     }
+    if (auto de = r.integer("dump_every")) {
+      if (*de < 0) r.fail("dump_every", "must be >= 0");
+      c.dump_every = static_cast<std::uint64_t>(*de);
+    }
     c.sim.movers_trigger_rebuild = r.boolean("movers_trigger_rebuild").value_or(false);
     if (auto te = r.integer("thermo_every")) {
       if (*te < 1) r.fail("thermo_every", "must be >= 1");
@@ -426,6 +430,7 @@ std::string config_echo(const RunConfig& c) {
                   {"lost_particles", c.sim.lost == LostPolicy::kError ? "error" : "delete"},
                   {"movers_trigger_rebuild", c.sim.movers_trigger_rebuild},
                   {"thermo_every", static_cast<std::int64_t>(c.thermo_every)},
+                  {"dump_every", static_cast<std::int64_t>(c.dump_every)},
                   {"progress_seconds", c.progress_seconds}};
   if (!c.initial.empty()) run.insert("initial", std::filesystem::absolute(c.initial).string());
   root.insert("run", run);

@@ -39,6 +39,7 @@ struct RunConfig {
   std::string final_dump = "final.dump";
   double impact_speed = 0;         // 0 = automatic
   std::uint64_t thermo_every = 0;  // 0 = steps / 100
+  std::uint64_t dump_every = 0;    // 0 = no trajectory
   double progress_seconds = 5.0;
   std::string wall_species;        // name; empty = first species
   bool skin_given = false;

@@ -37,6 +37,8 @@ const std::vector<SchemaEntry>& config_schema() {
       {"run", "initial", "string", "-", "none ([generate] then)",
        "LIGGGHTS read_data file (atom_style granular), relative to this file"},
       {"run", "final_dump", "string", "-", "final.dump", "LIGGGHTS-style text dump of the final state"},
+      {"run", "dump_every", "integer", "steps", "0 (off)",
+       "write a frame of trajectory.dump (LIGGGHTS text dump, OVITO-readable) every N steps"},
       {"run", "impact_speed", "float", "m/s", "max(max |v| after [[set]], sqrt(2 g height))",
        "speed at which the time-step check evaluates the Hertz contact time"},
       {"run", "lost_particles", "string", "-", "error",

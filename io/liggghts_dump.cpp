@@ -29,7 +29,12 @@ void write_dump(const std::string& path, const DumpFrame& fr) {
   const std::string tmp = path + ".tmp";
   FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot write dump");
-  std::fprintf(f, "ITEM: TIMESTEP\n%llu\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS %s\n",
+  append_dump(f, fr);
+  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error(path + ": dump write failed");
+}
+
+void append_dump(std::FILE* f, const DumpFrame& fr) {  std::fprintf(f, "ITEM: TIMESTEP\n%llu\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS %s\n",
                static_cast<unsigned long long>(fr.timestep), fr.atoms.size(), fr.bounds.c_str());
   for (int a = 0; a < 3; ++a) std::fprintf(f, "%.17g %.17g\n", fr.lo[a], fr.hi[a]);
   std::fprintf(f, "ITEM: ATOMS id type x y z vx vy vz fx fy fz omegax omegay omegaz radius\n");
@@ -38,8 +43,6 @@ void write_dump(const std::string& path, const DumpFrame& fr) {
                  "%lld %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
                  static_cast<long long>(a.id), a.type, a.x[0], a.x[1], a.x[2], a.v[0], a.v[1], a.v[2], a.f[0],
                  a.f[1], a.f[2], a.w[0], a.w[1], a.w[2], a.radius);
-  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": dump write failed");
 }
 
 DumpFrame read_dump(const std::string& path) {

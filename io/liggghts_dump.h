@@ -2,6 +2,7 @@
 // LIGGGHTS/LAMMPS text dumps: `id type x y z vx vy vz fx fy fz omegax omegay omegaz radius`, full precision,
 // sorted by id. Readable by OVITO, LIGGGHTS' own tools and MATLAB scripts.
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct DumpFrame {
 
 DumpFrame dump_frame(const Simulation& sim);
 void write_dump(const std::string& path, const DumpFrame& frame);
+// Appends one frame to an open trajectory file (multi-frame LIGGGHTS dump).
+void append_dump(std::FILE* f, const DumpFrame& frame);
 // Reads the first frame; columns are located by name, so LIGGGHTS dumps with any column order work.
 DumpFrame read_dump(const std::string& path);
 

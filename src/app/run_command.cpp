@@ -125,6 +125,12 @@ int run_command(const RunOptions& opt) {
              << "\n";
     };
     write_thermo();
+    std::FILE* traj = nullptr;
+    if (cfg.dump_every > 0) {
+      traj = std::fopen((out / "trajectory.dump").c_str(), "w");
+      if (!traj) throw std::runtime_error((out / "trajectory.dump").string() + ": cannot write");
+      append_dump(traj, dump_frame(sim));
+    }
     const std::size_t n0 = s.n_owned();
     if (!opt.quiet)
       std::cout << "sid: " << n0 << " particles, " << cfg.steps << " steps of " << cfg.sim.dt << " s -> "
@@ -137,6 +143,7 @@ int run_command(const RunOptions& opt) {
       sim.step();
       particle_steps += static_cast<double>(s.n_owned());
       if (sim.counters().step % cfg.thermo_every == 0) write_thermo();
+      if (traj && sim.counters().step % cfg.dump_every == 0) append_dump(traj, dump_frame(sim));
       const auto now = clock::now();
       if (!opt.quiet && std::chrono::duration<double>(now - last).count() >= cfg.progress_seconds) {
         last = now;
@@ -149,6 +156,7 @@ int run_command(const RunOptions& opt) {
       }
     }
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+    if (traj && std::fclose(traj) != 0) throw std::runtime_error("trajectory.dump: write failed");
     write_dump((out / cfg.final_dump).string(), dump_frame(sim));
     const EnergyReport e = energy_report(sim);
     const auto& c = sim.counters();

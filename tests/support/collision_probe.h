@@ -2,6 +2,7 @@
 // Single-contact impact experiments (PHYSICS.md V2-V5): a head-on pair or a sphere onto a plane wall, run
 // through the full Simulation, with the contact time, peak force, peak overlap, COR and energy drift measured
 // the way the LIGGGHTS check decks do (physics/liggghts_checks/binary_ana.py).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
