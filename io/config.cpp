@@ -426,13 +426,15 @@ std::string config_echo(const RunConfig& c) {
                                          {"cohesion_energy_density", ip.cohesion_energy_density},
                                          {"torsion", ip.torsion}});
   toml::table run{{"timestep", c.sim.dt}, {"steps", static_cast<std::int64_t>(c.steps)}, {"skin", c.sim.skin},
-                  {"final_dump", c.final_dump}, {"impact_speed", c.impact_speed},
+                  {"final_dump", c.final_dump},
                   {"lost_particles", c.sim.lost == LostPolicy::kError ? "error" : "delete"},
                   {"movers_trigger_rebuild", c.sim.movers_trigger_rebuild},
-                  {"thermo_every", static_cast<std::int64_t>(c.thermo_every)},
                   {"dump_every", static_cast<std::int64_t>(c.dump_every)},
                   {"progress_seconds", c.progress_seconds}};
   if (!c.initial.empty()) run.insert("initial", std::filesystem::absolute(c.initial).string());
+  // Automatic values are echoed only once they are known (run_command fills them in).
+  if (c.impact_speed > 0) run.insert("impact_speed", c.impact_speed);
+  if (c.thermo_every > 0) run.insert("thermo_every", static_cast<std::int64_t>(c.thermo_every));
   root.insert("run", run);
   if (c.generate) {
     const GeneratorSpec& g = *c.generate;
