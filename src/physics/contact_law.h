@@ -105,13 +105,17 @@ SID_HOT_INLINE void tangential_rolling(const double* n, double Fn, double kt, do
   for (int k = 0; k < 3; ++k) M[k] = Mh[k] + (kr * dt) * dw[k];
   const double mag = std::sqrt(dot3(M, M));
   const double mmax = absFn * R_eff * pc.rolling_friction;
+  // The setup pass (update = false) computes the torque but stores nothing, as LIGGGHTS' does (verified
+  // step by step against liggghts 3.8.0 on a spinning sphere resting on a wall).
   if (mag > mmax) {
     const double factor = mmax / mag;
-    for (int k = 0; k < 3; ++k) Mh[k] = M[k] *= factor;  // full mobilisation: no damping
+    for (int k = 0; k < 3; ++k) M[k] *= factor;  // full mobilisation: no damping
+    if (update)
+      for (int k = 0; k < 3; ++k) Mh[k] = M[k];
   } else {
     const double cr = pc.rolling_damping * 2.0 * std::sqrt(I_r * kr);
     for (int k = 0; k < 3; ++k) {
-      Mh[k] = M[k];
+      if (update) Mh[k] = M[k];
       M[k] += cr * dw[k];
     }
   }

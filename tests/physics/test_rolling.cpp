@@ -121,9 +121,10 @@ TEST(Rolling, FlatStopWithoutRollingDamping) {
 }
 
 // eta_r = 2: LIGGGHTS stops 6.6 % short (x = 1.25677e-3 m at 0.0522 s, |v| < 1.2e-5 afterwards), because the
-// uncapped EPSD dashpot brakes the spin on the first steps, before the rolling spring reaches its cap.
+// uncapped EPSD dashpot brakes the spin on the first steps, before the rolling spring reaches its cap. So the
+// stop depends on how many steps the spring stays under the cap, including the setup force pass.
 // Regression only; PHYSICS.md gives no tolerance: 0.5 % on x (the effect itself is 6.6 %), 1 % on the time
-// (LIGGGHTS sampled every 1 ms).
+// (rerunning in.roll with output every step gives the first v <= 0 at 0.052001 s, x(0.1 s) = 1.256770e-3 m).
 TEST(Rolling, FlatStopWithRollingDampingRegression) {
   const Trace tr = roll(0, 0.05, 0.8, 2.0, 0.1);
   double vmax_late = 0;
@@ -137,6 +138,21 @@ TEST(Rolling, FlatStopWithRollingDampingRegression) {
   EXPECT_NEAR(tr.t_stop, 0.0522, 1e-2 * 0.0522);
   // "at rest afterwards": from 0.06 s on (the first ms after the stop still rocks at ~1e-4 m/s).
   EXPECT_LT(vmax_late, 1.2e-5);
+}
+
+// The onset behind the eta_r = 2 stop, step by step: w_y after steps 1-5 of the flat roll (mu_r 0.8, eta_r
+// 2). Not in PHYSICS.md: liggghts 3.8.0 rerun of in.roll with roll.py's variables and pe = 1 (print format
+// %.15g). The spring stays under the cap (dashpot on) for 4 steps in LIGGGHTS: its setup force pass does not
+// keep the rolling-spring increment it computes.
+TEST(Rolling, FlatRollOnsetMatchesLiggghtsStepByStep) {
+  const double w_lig[5] = {38.8950157466333, 37.8079707623946, 36.7529525350193, 35.7290294187864,
+                           35.2281480835052};
+  const Trace tr = roll(0, 0.05, 0.8, 2.0, 5e-6, 1);
+  ASSERT_EQ(tr.wy.size(), 5u);
+  for (int k = 0; k < 5; ++k) {
+    std::printf("V9 onset step %d: w_y %.13f (LIG %.13f)\n", k + 1, tr.wy[k], w_lig[k]);
+    EXPECT_NEAR(tr.wy[k], w_lig[k], 1e-10 * w_lig[k]) << "step " << k + 1;
+  }
 }
 
 // 30 deg, tan < mu_r and tan < mu: static; the sphere creeps by the tangential and rolling springs,
