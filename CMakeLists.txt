@@ -53,9 +53,24 @@ add_library(sid_io STATIC
 )
 target_link_libraries(sid_io PUBLIC sid_engine tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
-add_executable(sid src/app/main.cpp src/app/run_command.cpp)
+# The paper's closed-form relations (src/theory): standard library only, no MPI.
+add_library(sid_theory STATIC
+  src/theory/material_relations.cpp
+  src/theory/contact_time.cpp
+  src/theory/root_find.cpp
+  src/theory/overlap_depth.cpp
+  src/theory/sound_speed.cpp
+  src/theory/wavefront_force.cpp
+  src/theory/loft_depth.cpp
+  src/theory/parameters.cpp
+  src/theory/predictions.cpp
+  src/theory/paper_tables.cpp
+)
+target_include_directories(sid_theory PUBLIC ${CMAKE_SOURCE_DIR}/src)
+
+add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(sid PRIVATE sid_io sid_engine MPI::MPI_CXX)
+target_link_libraries(sid PRIVATE sid_io sid_engine sid_theory MPI::MPI_CXX)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -65,7 +65,8 @@ std::pair<const ParameterInfo*, std::string> split_assignment(const std::string&
     throw InputError{std::string(option) + " expects NAME=VALUE, got '" + arg + "'"};
   const std::string name = arg.substr(0, eq);
   const ParameterInfo* info = theory::find_parameter(name);
-  if (!info) throw InputError{"unknown parameter '" + name + "' in " + option + " (known: " + known_names() + ")"};
+  if (!info)
+    throw InputError{"unknown parameter '" + name + "' in " + option + " (known: " + known_names() + ")"};
   return {info, arg.substr(eq + 1)};
 }
 
@@ -128,13 +129,15 @@ struct Field {
   const Solution* (*solution)(const Prediction&) = nullptr;  // for the reason when there is no value
 };
 
-std::optional<double> value_of(const Solution& s) { return s.value; }
+std::optional<double> value_of(const Solution& s) {
+  return s.value;
+}
 
 #define SID_SCALAR(member) [](const Prediction& p) -> std::optional<double> { return p.member; }
-#define SID_SOLUTION(member) \
+#define SID_SOLUTION(member)                                                                     \
   [](const Prediction& p) -> std::optional<double> { return value_of(p.member); }, Hint::kDepth, \
       [](const Prediction& p) -> const Solution* { return &p.member; }
-#define SID_RADIUS(member) \
+#define SID_RADIUS(member)                                                                        \
   [](const Prediction& p) -> std::optional<double> { return value_of(p.member); }, Hint::kRadius, \
       [](const Prediction& p) -> const Solution* { return &p.member; }
 
@@ -147,33 +150,35 @@ const std::vector<Field>& fields() {
       {"grain and contact", "c_m", "m/s", "material sound speed, eq. 7", SID_SCALAR(c_m)},
       {"grain and contact", "L_e", "m/s", "elastic limit 2e-4 c_m (inferred from the paper's tables)",
        SID_SCALAR(L_e)},
-      {"grain and contact", "tau_c", "s", "Hertz contact time at V = v0, eq. 8 (prefactor 2.94)", SID_SCALAR(tau_c)},
+      {"grain and contact", "tau_c", "s", "Hertz contact time at V = v0, eq. 8 (prefactor 2.94)",
+       SID_SCALAR(tau_c)},
       {"grain and contact", "tau_c_hertz", "s", "same with the exact Hertz constant 2.94328",
        SID_SCALAR(tau_c_hertz)},
       {"grain and contact", "dt_max", "s", "the paper's time-step bound, 1 % of tau_c", SID_SCALAR(dt_max)},
-      {"bed at rest (eqs. 3-5)", "channel_depth", "m", "depth the averages use, 160 R", SID_SCALAR(channel_depth),
-       Hint::kDepth},
-      {"bed at rest (eqs. 3-5)", "delta0_floor", "m", "initial overlap at 160 R, eq. 4", SID_SCALAR(delta0_floor),
-       Hint::kLength},
+      {"bed at rest (eqs. 3-5)", "channel_depth", "m", "depth the averages use, 160 R",
+       SID_SCALAR(channel_depth), Hint::kDepth},
+      {"bed at rest (eqs. 3-5)", "delta0_floor", "m", "initial overlap at 160 R, eq. 4",
+       SID_SCALAR(delta0_floor), Hint::kLength},
       {"bed at rest (eqs. 3-5)", "delta0_floor_cohesive", "m", "same, solved with SJKR cohesion",
        SID_SCALAR(delta0_floor_cohesive), Hint::kLength},
       {"bed at rest (eqs. 3-5)", "c0_floor", "m/s", "bulk sound speed at 160 R, eq. 5", SID_SCALAR(c0_floor)},
-      {"bed at rest (eqs. 3-5)", "c0_mean", "m/s", "c0 averaged over depth 0..160 R (paper: x1.0575, see docs)",
-       SID_SCALAR(c0_mean)},
+      {"bed at rest (eqs. 3-5)", "c0_mean", "m/s",
+       "c0 averaged over depth 0..160 R (paper: x1.0575, see docs)", SID_SCALAR(c0_mean)},
       {"wavefront (eqs. 10-11)", "F_p_1d", "N", "Pal's 1-D peak force, eq. 10", SID_SCALAR(F_p_1d)},
       {"wavefront (eqs. 10-11)", "F_m3d", "N", "3-D wavefront force C_1 k (5 m v0^2 / 4k)^{3/5}, eq. 11",
        SID_SCALAR(F_m3d)},
       {"wavefront (eqs. 10-11)", "delta_m", "m", "wavefront overlap (F_m / k)^{2/3}", SID_SCALAR(delta_m),
        Hint::kLength},
-      {"wavefront (eqs. 10-11)", "F_c_m", "N", "cohesive force at delta_m, k_c A_c(delta_m)", SID_SCALAR(F_c_m)},
+      {"wavefront (eqs. 10-11)", "F_c_m", "N", "cohesive force at delta_m, k_c A_c(delta_m)",
+       SID_SCALAR(F_c_m)},
       {"loft balance (eq. 12)", "z_LD", "m", "loft depth", SID_SOLUTION(z_LD)},
       {"loft balance (eq. 12)", "z_LD_low", "m", "loft depth with C_1 - sigma", SID_SOLUTION(z_LD_low)},
       {"loft balance (eq. 12)", "z_LD_high", "m", "loft depth with C_1 + sigma", SID_SOLUTION(z_LD_high)},
       {"loft balance (eq. 12)", "R_c", "m", "critical radius (z_LD = 0)", SID_RADIUS(R_c)},
       {"loft balance (eq. 12)", "R_c_low", "m", "critical radius with C_1 - sigma", SID_RADIUS(R_c_low)},
       {"loft balance (eq. 12)", "R_c_high", "m", "critical radius with C_1 + sigma", SID_RADIUS(R_c_high)},
-      {"loft balance (eq. 12)", "z_LD_no_self_weight", "m", "without the (4/3) pi R^3 term (the paper's g rows)",
-       SID_SOLUTION(z_LD_no_self_weight)},
+      {"loft balance (eq. 12)", "z_LD_no_self_weight", "m",
+       "without the (4/3) pi R^3 term (the paper's g rows)", SID_SOLUTION(z_LD_no_self_weight)},
       {"loft balance (eq. 12)", "R_c_no_cohesion", "m", "without cohesion (the paper's R_c column)",
        SID_RADIUS(R_c_no_cohesion)},
   };
@@ -207,7 +212,9 @@ Json inputs_json(const Parameters& p) {
   return in;
 }
 
-Json optional_json(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+Json optional_json(const std::optional<double>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
 
 Json prediction_json(const Prediction& pr) {
   Json j;
@@ -218,11 +225,13 @@ Json prediction_json(const Prediction& pr) {
     const std::string key = f.key;
     if (key.ends_with("_low") || key.ends_with("_high")) continue;  // reported as *_range below
     j[key] = optional_json(f.get(pr));
-    if (key == "z_LD") j["z_LD_range"] = {optional_json(pr.z_LD_low.value), optional_json(pr.z_LD_high.value)};
+    if (key == "z_LD")
+      j["z_LD_range"] = {optional_json(pr.z_LD_low.value), optional_json(pr.z_LD_high.value)};
     if (key == "R_c") j["R_c_range"] = {optional_json(pr.R_c_low.value), optional_json(pr.R_c_high.value)};
   }
   for (const auto& f : fields())
-    if (f.solution && !f.solution(pr)->value) notes.push_back(std::string(f.key) + ": " + f.solution(pr)->reason);
+    if (f.solution && !f.solution(pr)->value)
+      notes.push_back(std::string(f.key) + ": " + f.solution(pr)->reason);
   for (const auto& w : pr.warnings) notes.push_back("warning: " + w);
   j["notes"] = notes;
   return j;
@@ -230,8 +239,8 @@ Json prediction_json(const Prediction& pr) {
 
 void print_prediction_text(const Prediction& pr, std::ostream& os) {
   os << "sid predict: closed-form predictions of Frizzell & Hartzell (2024), SI units\n";
-  os << "(depths in m below the free surface; z/R where noted; C_1 sigma = " << theory::kScalingCoefficientSigma
-     << ")\n\ninputs\n";
+  os << "(depths in m below the free surface; z/R where noted; C_1 sigma = "
+     << theory::kScalingCoefficientSigma << ")\n\ninputs\n";
   for (const auto& info : theory::parameter_table()) {
     char line[200];
     std::snprintf(line, sizeof line, "  %-24s %14.7g %-8s %-6s %s\n", std::string(info.name).c_str(),
@@ -288,7 +297,9 @@ struct Table {
   std::vector<std::string> notes;
 };
 
-Cell cell(const std::optional<double>& v) { return v ? Cell(*v) : Cell(std::monostate{}); }
+Cell cell(const std::optional<double>& v) {
+  return v ? Cell(*v) : Cell(std::monostate{});
+}
 
 std::string text_cell(const Cell& c, const char* fmt) {
   if (std::holds_alternative<double>(c)) return format_number(fmt, std::get<double>(c));
@@ -399,7 +410,8 @@ Table full_table(const std::vector<Prediction>& preds) {
 Table sweep_table(const std::vector<Prediction>& preds, const std::vector<Sweep>& sweeps) {
   Table t;
   t.title = "sid predict sweep (SI units; depths in m below the surface; '-' = no solution, see notes)";
-  for (const auto& s : sweeps) t.columns.push_back({std::string(s.info->name), std::string(s.info->cli_unit), "%.6g"});
+  for (const auto& s : sweeps)
+    t.columns.push_back({std::string(s.info->name), std::string(s.info->cli_unit), "%.6g"});
   const std::vector<std::string> keys = {"c_m", "tau_c", "c0_mean", "F_m3d", "delta_m", "z_LD", "R_c"};
   for (const auto& k : keys)
     for (const auto& f : fields())
@@ -448,14 +460,19 @@ Table loft_depth_paper_table() {
     Parameters p;
     set_cli_value(p, *theory::find_parameter(row.parameter), row.value);
     const Prediction pr = theory::predict(p);
-    const auto cm = [](const Solution& s) { return s.value ? std::optional<double>(*s.value * 100) : std::nullopt; };
-    const auto mm = [](const Solution& s) { return s.value ? std::optional<double>(*s.value * 1e3) : std::nullopt; };
+    const auto cm = [](const Solution& s) {
+      return s.value ? std::optional<double>(*s.value * 100) : std::nullopt;
+    };
+    const auto mm = [](const Solution& s) {
+      return s.value ? std::optional<double>(*s.value * 1e3) : std::nullopt;
+    };
     const auto z = cm(pr.z_LD), z_nw = cm(pr.z_LD_no_self_weight);
     const auto r = mm(pr.R_c), r_nc = mm(pr.R_c_no_cohesion);
     std::string z_by = "n/a", r_by = "n/a";
     if (row.z_LD_cm) {
       z_by = (z && rounds_to(*z, *row.z_LD_cm, 2)) ? "eq. 12" : "";
-      if (z_nw && rounds_to(*z_nw, *row.z_LD_cm, 2)) z_by += z_by.empty() ? "no self-weight" : ", no self-weight";
+      if (z_nw && rounds_to(*z_nw, *row.z_LD_cm, 2))
+        z_by += z_by.empty() ? "no self-weight" : ", no self-weight";
       if (z_by.empty()) z_by = "none";
     } else if (!z) {
       z_by = "both n/a";
@@ -467,26 +484,35 @@ Table loft_depth_paper_table() {
     } else if (!r) {
       r_by = "both n/a";
     }
-    t.rows.push_back({std::string(row.label), cell(z), cell(z_nw), cell(row.z_LD_cm), z_by, cell(r), cell(r_nc),
-                      cell(row.R_c_mm), r_by});
+    t.rows.push_back({std::string(row.label), cell(z), cell(z_nw), cell(row.z_LD_cm), z_by, cell(r),
+                      cell(r_nc), cell(row.R_c_mm), r_by});
   }
-  t.notes = {"the g rows drop the grain's self-weight (4/3) pi R^3 rho g; the other rows keep it (PHYSICS.md D9)",
-             "the printed R_c column is eq. 12 at z = 0 without the cohesion term, for every row",
-             "sid's default (z_LD, R_c) is eq. 12 as printed; the other columns are the paper's conventions"};
+  t.notes = {
+      "the g rows drop the grain's self-weight (4/3) pi R^3 rho g; the other rows keep it (PHYSICS.md D9)",
+      "the printed R_c column is eq. 12 at z = 0 without the cohesion term, for every row",
+      "sid's default (z_LD, R_c) is eq. 12 as printed; the other columns are the paper's conventions"};
   return t;
 }
 
 Table timestep_paper_table() {
   Table t;
   t.title = "Tables 'E_dt_check', 'rho_dt_check', 'particle_size_timestep' recomputed (eq. 7, eq. 8, L_e)";
-  t.columns = {{"table", "", "%s"},          {"E", "Pa", "%.3g"},
-               {"rho", "kg/m^3", "%.4g"},    {"R", "m", "%.4g"},
-               {"v0", "m/s", "%.5g"},        {"dt", "s", "%.0e"},
-               {"c_m", "m/s", "%.2f"},       {"c_m_printed", "m/s", "%.1f"},
-               {"tau_c", "s", "%.4e"},       {"tau_c_printed", "s", "%.3e"},
-               {"tau_c_hertz", "s", "%.4e"}, {"dt_over_tau_c", "%", "%.3f"},
-               {"dt_over_tau_c_printed", "%", "%.3g"}, {"L_e", "mm/s", "%.3f"},
-               {"L_e_printed", "mm/s", "%.4g"},         {"note", "", "%s"}};
+  t.columns = {{"table", "", "%s"},
+               {"E", "Pa", "%.3g"},
+               {"rho", "kg/m^3", "%.4g"},
+               {"R", "m", "%.4g"},
+               {"v0", "m/s", "%.5g"},
+               {"dt", "s", "%.0e"},
+               {"c_m", "m/s", "%.2f"},
+               {"c_m_printed", "m/s", "%.1f"},
+               {"tau_c", "s", "%.4e"},
+               {"tau_c_printed", "s", "%.3e"},
+               {"tau_c_hertz", "s", "%.4e"},
+               {"dt_over_tau_c", "%", "%.3f"},
+               {"dt_over_tau_c_printed", "%", "%.3g"},
+               {"L_e", "mm/s", "%.3f"},
+               {"L_e_printed", "mm/s", "%.4g"},
+               {"note", "", "%s"}};
   for (const auto& row : theory::paper_timestep_table()) {
     Parameters p;
     p.youngs_modulus = row.youngs_modulus;
@@ -494,9 +520,10 @@ Table timestep_paper_table() {
     p.radius = row.radius;
     p.piston_velocity = row.piston_velocity;
     const Prediction pr = theory::predict(p);
-    t.rows.push_back({std::string(row.table), row.youngs_modulus, row.density, row.radius, row.piston_velocity,
-                      row.dt, pr.c_m, cell(row.c_m), pr.tau_c, row.tau_c, pr.tau_c_hertz, 100 * row.dt / pr.tau_c,
-                      row.dt_percent, pr.L_e * 1e3, cell(row.L_e_mm_s), std::string(row.note)});
+    t.rows.push_back({std::string(row.table), row.youngs_modulus, row.density, row.radius,
+                      row.piston_velocity, row.dt, pr.c_m, cell(row.c_m), pr.tau_c, row.tau_c, pr.tau_c_hertz,
+                      100 * row.dt / pr.tau_c, row.dt_percent, pr.L_e * 1e3, cell(row.L_e_mm_s),
+                      std::string(row.note)});
   }
   t.notes = {"tau_c is eq. 8 with M = m/2, E_eq = E*, R = R/2, V_in = v0; tau_c_hertz uses C_H = 2.94328",
              "L_e = 2e-4 c_m is inferred: it equals every printed L_e, the paper gives no formula"};
@@ -506,17 +533,23 @@ Table timestep_paper_table() {
 Table sound_speed_paper_table() {
   Table t;
   t.title = "Table 'validity', column c0, recomputed (eq. 5, continuous average over 0..160 R)";
-  t.columns = {{"case", "", "%s"},       {"phi", "-", "%.2f"},        {"c0_mean", "m/s", "%.3f"},
-               {"c0_printed", "m/s", "%.2f"}, {"printed_over_sid", "-", "%.4f"}, {"note", "", "%s"}};
+  t.columns = {{"case", "", "%s"},
+               {"phi", "-", "%.2f"},
+               {"c0_mean", "m/s", "%.3f"},
+               {"c0_printed", "m/s", "%.2f"},
+               {"printed_over_sid", "-", "%.4f"},
+               {"note", "", "%s"}};
   for (const auto& row : theory::paper_sound_speed_table()) {
-    const double c0 =
-        theory::sound_speed_depth_average(row.youngs_modulus, 0.2, row.density, row.radius, row.packing_fraction,
-                                          row.gravity, theory::kPaperChannelDepthRadii * row.radius);
-    t.rows.push_back({std::string(row.label), row.packing_fraction, c0, row.c0, row.c0 / c0, std::string(row.note)});
+    const double c0 = theory::sound_speed_depth_average(row.youngs_modulus, 0.2, row.density, row.radius,
+                                                        row.packing_fraction, row.gravity,
+                                                        theory::kPaperChannelDepthRadii * row.radius);
+    t.rows.push_back(
+        {std::string(row.label), row.packing_fraction, c0, row.c0, row.c0 / c0, std::string(row.note)});
   }
-  t.notes = {"every printed c0 is 1.05753 (+-0.00001) x the continuous average; no depth-sampling rule found "
-             "reproduces the factor (docs/theory.md); ratios between cases agree to the printed digits",
-             "phi = 0.58 for the medium-filled beds (R sweep, lunar-like), 0.62 for the compact ones"};
+  t.notes = {
+      "every printed c0 is 1.05753 (+-0.00001) x the continuous average; no depth-sampling rule found "
+      "reproduces the factor (docs/theory.md); ratios between cases agree to the printed digits",
+      "phi = 0.58 for the medium-filled beds (R sweep, lunar-like), 0.62 for the compact ones"};
   return t;
 }
 

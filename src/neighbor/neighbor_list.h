@@ -50,6 +50,9 @@ class NeighborList {
   // Saves the histories of touching pairs by PairKey (call before the store is reordered).
   void save_histories(const ParticleStore& s);
   std::size_t pairs() const { return partner.size(); }
+  // Work arrays of the force loop (kept to avoid reallocation every step).
+  std::vector<std::uint32_t> scratch_entry;
+  std::vector<std::int32_t> scratch_row;
 
  private:
   std::vector<std::pair<PairKey, ContactHistory>> saved_;

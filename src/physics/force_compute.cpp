@@ -41,35 +41,48 @@ void zero_forces(ParticleStore& s) {
 
 void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
                          bool update, ForcePassStats& st) {
+  // Pass 1 (branch-free): compress the entries that may touch. About 2/3 of the Verlet entries are apart;
+  // testing them inside the kernel loop costs a mispredicted branch each.
   const std::size_t rows = nl.row_particle.size();
-  ContactOutput out;
+  std::vector<std::uint32_t>& cand = nl.scratch_entry;
+  std::vector<std::int32_t>& cand_row = nl.scratch_row;
+  cand.resize(nl.pairs());
+  cand_row.resize(nl.pairs());
+  std::size_t nc = 0;
   for (std::size_t r = 0; r < rows; ++r) {
     const std::int32_t a = nl.row_particle[r];
     const Vec3 xa = s.x[a];
     const double ra = s.radius[a];
-    const ImageCode ia = s.img[a];
+    const std::uint32_t ia = s.img[a].packed();
     for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
-      const std::uint32_t e = nl.partner[k];
-      const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
-      // Cheap rejection of the ~2/3 of entries that are not touching (images: exact test in the kernel).
-      if (s.img[b] == ia) {
-        const double rs = ra + s.radius[b];
-        if ((xa - s.x[b]).squaredNorm() >= rs * rs) {
-          nl.touching[k] = 0;
-          continue;
-        }
-      }
-      const bool swap = e & NeighborList::kLowerId;
-      const std::size_t i = swap ? b : a, j = swap ? a : b;
-      const bool touch = canonical_contact(s, i, j, d, mt, dt, update, nl.history[k], out);
-      nl.touching[k] = touch;
-      if (touch) {
-        s.f[i] += out.force_i;
-        s.f[j] -= out.force_i;
-        s.t[i] += out.torque_i;
-        s.t[j] += out.torque_j;
-        ++st.contacts;
-      }
+      const std::int32_t b = static_cast<std::int32_t>(nl.partner[k] & ~NeighborList::kLowerId);
+      const double rs = ra + s.radius[b];
+      const double dx = xa[0] - s.x[b][0], dy = xa[1] - s.x[b][1], dz = xa[2] - s.x[b][2];
+      // Image pairs are decided by the exact test in the kernel.
+      const bool maybe = (dx * dx + dy * dy + dz * dz < rs * rs) | (s.img[b].packed() != ia);
+      cand[nc] = static_cast<std::uint32_t>(k);
+      cand_row[nc] = a;
+      nc += maybe;
+      nl.touching[k] = 0;
+    }
+  }
+  // Pass 2: the contacts, in list order, so every particle still sums its contributions in partner-key order.
+  ContactOutput out;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::uint32_t k = cand[c];
+    const std::int32_t a = cand_row[c];
+    const std::uint32_t e = nl.partner[k];
+    const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
+    const bool swap = e & NeighborList::kLowerId;
+    const std::size_t i = swap ? b : a, j = swap ? a : b;
+    const bool touch = canonical_contact(s, i, j, d, mt, dt, update, nl.history[k], out);
+    nl.touching[k] = touch;
+    if (touch) {
+      s.f[i] += out.force_i;
+      s.f[j] -= out.force_i;
+      s.t[i] += out.torque_i;
+      s.t[j] += out.torque_j;
+      ++st.contacts;
     }
   }
 }

@@ -15,7 +15,8 @@ double hertz_contact_time_constant() {
 double hertz_max_overlap(double effective_mass, double effective_modulus, double effective_radius,
                          double approach_speed) {
   const double v = approach_speed;
-  return std::pow(15.0 * effective_mass * v * v / (16.0 * effective_modulus * std::sqrt(effective_radius)), 0.4);
+  return std::pow(15.0 * effective_mass * v * v / (16.0 * effective_modulus * std::sqrt(effective_radius)),
+                  0.4);
 }
 
 double hertz_max_force(double effective_mass, double effective_modulus, double effective_radius,

@@ -21,7 +21,9 @@ std::string fmt(double v) {
   return buf;
 }
 
-double vertical_factor(const Parameters& p) { return p.friction * std::sin(p.wavefront_angle); }
+double vertical_factor(const Parameters& p) {
+  return p.friction * std::sin(p.wavefront_angle);
+}
 
 std::string no_vertical_force_reason() {
   return "no lofting: mu sin(theta) = 0 (friction or wavefront angle is zero), so the wavefront has no "

@@ -2,7 +2,8 @@
 // The loft balance of the paper (eq. 12): the vertical share of the wavefront force against the overburden,
 //   mu sin(theta) (F_m,3D - (F_c,m - F_c,0)) = (phi pi R^2 z + (4/3) pi R^3) rho g,
 // with F_c = k_c A_c(delta), delta_m = (F_m/k)^{2/3}, delta_0(z) from eq. 4 (PHYSICS.md V11). Solved for the
-// loft depth z_LD at a given R, and at z = 0 for the critical radius R_c. Depths are metres below the surface.
+// loft depth z_LD at a given R, and at z = 0 for the critical radius R_c. Depths are metres below the
+// surface.
 #include <optional>
 #include <string>
 

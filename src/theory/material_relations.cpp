@@ -13,7 +13,9 @@ double effective_modulus(double youngs_modulus, double poisson_ratio) {
   return youngs_modulus / (2.0 * (1.0 - poisson_ratio * poisson_ratio));
 }
 
-double effective_radius(double radius) { return radius / 2.0; }
+double effective_radius(double radius) {
+  return radius / 2.0;
+}
 
 double hertz_stiffness(double effective_modulus, double effective_radius) {
   return 4.0 / 3.0 * effective_modulus * std::sqrt(effective_radius);
@@ -28,6 +30,8 @@ double material_sound_speed(double youngs_modulus, double poisson_ratio, double 
   return std::sqrt((1.0 - nu) * youngs_modulus / ((1.0 + nu) * (1.0 - 2.0 * nu) * density));
 }
 
-double elastic_limit_speed(double material_sound_speed) { return kElasticLimitStrain * material_sound_speed; }
+double elastic_limit_speed(double material_sound_speed) {
+  return kElasticLimitStrain * material_sound_speed;
+}
 
 }  // namespace sid::theory

@@ -25,11 +25,14 @@ double largest_root(double force, double stiffness, const ScalarFunction& cohesi
 
 }  // namespace
 
-double overburden_force(double density, double packing_fraction, double depth, double radius, double gravity) {
+double overburden_force(double density, double packing_fraction, double depth, double radius,
+                        double gravity) {
   return density * packing_fraction * depth * std::numbers::pi * radius * radius * gravity;
 }
 
-double hertz_overlap(double force, double stiffness) { return std::cbrt((force / stiffness) * (force / stiffness)); }
+double hertz_overlap(double force, double stiffness) {
+  return std::cbrt((force / stiffness) * (force / stiffness));
+}
 
 double paper_initial_overlap(double youngs_modulus, double poisson_ratio, double radius, double overburden) {
   const double inner = 3.0 * (1.0 - poisson_ratio * poisson_ratio) * overburden / (4.0 * youngs_modulus);
@@ -44,7 +47,9 @@ double sjkr_area_wall(double radius, double overlap) {
   return std::numbers::pi * (2.0 * radius * overlap - overlap * overlap);
 }
 
-double cohesive_force(double cohesion_energy_density, double area) { return cohesion_energy_density * area; }
+double cohesive_force(double cohesion_energy_density, double area) {
+  return cohesion_energy_density * area;
+}
 
 double cohesive_pair_overlap(double force, double stiffness, double cohesion_energy_density, double radius) {
   if (cohesion_energy_density == 0.0) return hertz_overlap(force, stiffness);
@@ -52,7 +57,8 @@ double cohesive_pair_overlap(double force, double stiffness, double cohesion_ene
                       [&](double d) { return cohesion_energy_density * sjkr_area_pair(radius, d); });
 }
 
-double cohesive_wall_overlap(double force, double wall_stiffness, double cohesion_energy_density, double radius) {
+double cohesive_wall_overlap(double force, double wall_stiffness, double cohesion_energy_density,
+                             double radius) {
   if (cohesion_energy_density == 0.0) return hertz_overlap(force, wall_stiffness);
   return largest_root(force, wall_stiffness,
                       [&](double d) { return cohesion_energy_density * sjkr_area_wall(radius, d); });

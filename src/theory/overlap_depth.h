@@ -25,6 +25,7 @@ double cohesive_force(double cohesion_energy_density, double area);
 // Returns a negative value only if no root exists (cannot happen for F >= 0 and finite inputs).
 double cohesive_pair_overlap(double force, double stiffness, double cohesion_energy_density, double radius);
 // Same for a sphere on a plane of the grain's material: k_w delta^{3/2} - k_c pi (2 R delta - delta^2) = F.
-double cohesive_wall_overlap(double force, double wall_stiffness, double cohesion_energy_density, double radius);
+double cohesive_wall_overlap(double force, double wall_stiffness, double cohesion_energy_density,
+                             double radius);
 
 }  // namespace sid::theory

@@ -41,7 +41,8 @@ constexpr std::array<PaperTimestepRow, 23> kTimestep{{
     {"E", 20e6, 2500, kR, 20.0, 1e-6, 94.2, 1.733e-4, 0.92, 18.9,
      "printed tau_c is a typo (sid 1.083e-4 matches dt/tau_c 0.92 %); printed c_m 94.2 truncates 94.28"},
     {"E", 20e6, 2500, kR, 10.0, 1e-6, 94.2, 1.990e-4, 0.81, 18.9, kTauTypo},
-    {"E", 50e6, 2500, kR, 31.623, 1e-6, 149.1, 6.848e-4, 1.46, 29.81, "printed tau_c is a typo: exponent -5, not -4"},
+    {"E", 50e6, 2500, kR, 31.623, 1e-6, 149.1, 6.848e-4, 1.46, 29.81,
+     "printed tau_c is a typo: exponent -5, not -4"},
     {"E", 50e6, 2500, kR, 10.0, 1e-6, 149.1, 8.622e-5, 1.15, 29.81, ""},
     {"E", 200e6, 2500, kR, 63.24, 1e-7, 298.1, 3.424e-5, 0.29, 59.63, ""},
     {"E", 200e6, 2500, kR, 10.0, 1e-7, 298.1, 4.952e-5, 0.20, 59.63, ""},
@@ -88,8 +89,14 @@ constexpr std::array<PaperSoundSpeedRow, 17> kSound{{
 
 }  // namespace
 
-std::span<const PaperLoftDepthRow> paper_loft_depth_table() { return kLoft; }
-std::span<const PaperTimestepRow> paper_timestep_table() { return kTimestep; }
-std::span<const PaperSoundSpeedRow> paper_sound_speed_table() { return kSound; }
+std::span<const PaperLoftDepthRow> paper_loft_depth_table() {
+  return kLoft;
+}
+std::span<const PaperTimestepRow> paper_timestep_table() {
+  return kTimestep;
+}
+std::span<const PaperSoundSpeedRow> paper_sound_speed_table() {
+  return kSound;
+}
 
 }  // namespace sid::theory

@@ -11,7 +11,7 @@ namespace sid::theory {
 struct PaperLoftDepthRow {
   std::string_view parameter;  // command-line name, value in command-line units
   double value;
-  std::string_view label;       // as printed, e.g. "5 (MPa)"
+  std::string_view label;         // as printed, e.g. "5 (MPa)"
   std::optional<double> z_LD_cm;  // printed loft depth [cm]; n/a for mu = 0
   std::optional<double> R_c_mm;   // printed critical radius [mm]
 };
@@ -21,11 +21,11 @@ std::span<const PaperLoftDepthRow> paper_loft_depth_table();
 struct PaperTimestepRow {
   std::string_view table;  // "E", "rho" or "R"
   double youngs_modulus, density, radius, piston_velocity, dt;
-  std::optional<double> c_m;        // printed [m/s]
-  double tau_c;                     // printed [s]
-  double dt_percent;                // printed Delta t / tau_c [%]
-  std::optional<double> L_e_mm_s;   // printed [mm/s]
-  std::string_view note;            // where the printed row is inconsistent (PHYSICS.md V2)
+  std::optional<double> c_m;       // printed [m/s]
+  double tau_c;                    // printed [s]
+  double dt_percent;               // printed Delta t / tau_c [%]
+  std::optional<double> L_e_mm_s;  // printed [mm/s]
+  std::string_view note;           // where the printed row is inconsistent (PHYSICS.md V2)
 };
 std::span<const PaperTimestepRow> paper_timestep_table();
 

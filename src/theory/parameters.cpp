@@ -19,11 +19,12 @@ constexpr std::array<ParameterInfo, 11> kTable{{
     {"packing_fraction", "-", "phi", "bulk packing fraction of the bed", &Parameters::packing_fraction, 1.0},
     {"gravity", "m/s^2", "g", "gravitational acceleration", &Parameters::gravity, 1.0},
     {"friction", "-", "mu", "sliding friction coefficient", &Parameters::friction, 1.0},
-    {"cohesion_energy_density", "Pa", "k_c", "SJKR cohesion energy density", &Parameters::cohesion_energy_density,
-     1.0},
-    {"scaling_coefficient", "-", "C_1", "3-D wavefront force coefficient (eq. 11)", &Parameters::scaling_coefficient,
-     1.0},
-    {"wavefront_angle", "deg", "theta", "wavefront inclination (eq. 12)", &Parameters::wavefront_angle, kDegree},
+    {"cohesion_energy_density", "Pa", "k_c", "SJKR cohesion energy density",
+     &Parameters::cohesion_energy_density, 1.0},
+    {"scaling_coefficient", "-", "C_1", "3-D wavefront force coefficient (eq. 11)",
+     &Parameters::scaling_coefficient, 1.0},
+    {"wavefront_angle", "deg", "theta", "wavefront inclination (eq. 12)", &Parameters::wavefront_angle,
+     kDegree},
 }};
 
 std::string fmt(double v) {
@@ -34,7 +35,9 @@ std::string fmt(double v) {
 
 }  // namespace
 
-std::span<const ParameterInfo> parameter_table() { return kTable; }
+std::span<const ParameterInfo> parameter_table() {
+  return kTable;
+}
 
 const ParameterInfo* find_parameter(std::string_view name) {
   for (const auto& info : kTable)
@@ -42,7 +45,9 @@ const ParameterInfo* find_parameter(std::string_view name) {
   return nullptr;
 }
 
-double cli_value(const Parameters& p, const ParameterInfo& info) { return p.*info.member / info.cli_to_si; }
+double cli_value(const Parameters& p, const ParameterInfo& info) {
+  return p.*info.member / info.cli_to_si;
+}
 
 std::vector<std::string> validate(const Parameters& p) {
   std::vector<std::string> errors;

@@ -11,17 +11,17 @@
 namespace sid::theory {
 
 struct Parameters {
-  double youngs_modulus = 5e6;                             // E [Pa]
-  double poisson_ratio = 0.2;                              // nu [-]
-  double density = 2500.0;                                 // rho [kg/m^3]
-  double radius = 1.25e-3;                                 // R [m]
-  double piston_velocity = 10.0;                           // v0 [m/s]
-  double packing_fraction = 0.62;                          // phi [-]
-  double gravity = 1.625;                                  // g [m/s^2], lunar
-  double friction = 1.0;                                   // mu [-]
-  double cohesion_energy_density = 1000.0;                 // k_c [Pa]
-  double scaling_coefficient = 7.3e-3;                     // C_1 [-]
-  double wavefront_angle = std::numbers::pi / 180.0;       // theta [rad]
+  double youngs_modulus = 5e6;                        // E [Pa]
+  double poisson_ratio = 0.2;                         // nu [-]
+  double density = 2500.0;                            // rho [kg/m^3]
+  double radius = 1.25e-3;                            // R [m]
+  double piston_velocity = 10.0;                      // v0 [m/s]
+  double packing_fraction = 0.62;                     // phi [-]
+  double gravity = 1.625;                             // g [m/s^2], lunar
+  double friction = 1.0;                              // mu [-]
+  double cohesion_energy_density = 1000.0;            // k_c [Pa]
+  double scaling_coefficient = 7.3e-3;                // C_1 [-]
+  double wavefront_angle = std::numbers::pi / 180.0;  // theta [rad]
 };
 
 // A named parameter as the command line sees it: value_cli * cli_to_si is the SI field.

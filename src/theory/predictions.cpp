@@ -11,7 +11,8 @@ namespace sid::theory {
 namespace {
 
 // The loft solves with C_1 shifted by delta; a non-positive C_1 has no wavefront force and no answer.
-Solution with_coefficient(const Parameters& p, double delta, Solution (*solve)(const Parameters&, LoftConvention)) {
+Solution with_coefficient(const Parameters& p, double delta,
+                          Solution (*solve)(const Parameters&, LoftConvention)) {
   Parameters q = p;
   q.scaling_coefficient += delta;
   if (q.scaling_coefficient <= 0) return {std::nullopt, "C_1 - sigma <= 0: no wavefront force"};
@@ -38,7 +39,8 @@ Prediction predict(const Parameters& p) {
   const double f0 = overburden_force(p.density, p.packing_fraction, out.channel_depth, p.radius, p.gravity);
   out.delta0_floor = paper_initial_overlap(p.youngs_modulus, p.poisson_ratio, p.radius, f0);
   out.delta0_floor_cohesive = cohesive_pair_overlap(f0, out.k_hertz, p.cohesion_energy_density, p.radius);
-  out.c0_floor = sound_speed_from_overlap(p.youngs_modulus, p.poisson_ratio, p.density, p.radius, out.delta0_floor);
+  out.c0_floor =
+      sound_speed_from_overlap(p.youngs_modulus, p.poisson_ratio, p.density, p.radius, out.delta0_floor);
   out.c0_mean = sound_speed_depth_average(p.youngs_modulus, p.poisson_ratio, p.density, p.radius,
                                           p.packing_fraction, p.gravity, out.channel_depth);
 
@@ -60,8 +62,9 @@ Prediction predict(const Parameters& p) {
   if (out.z_LD.value) {
     const double d0 = loft_balance(p, *out.z_LD.value).overlap_initial;
     if (d0 > out.delta_m)
-      out.warnings.push_back("z_LD lies where the static overlap delta_0 exceeds the wavefront overlap delta_m: "
-                             "outside the assumptions of eq. 12");
+      out.warnings.push_back(
+          "z_LD lies where the static overlap delta_0 exceeds the wavefront overlap delta_m: "
+          "outside the assumptions of eq. 12");
   }
   return out;
 }

@@ -17,7 +17,8 @@ std::optional<double> bisect(const ScalarFunction& f, double lo, double hi, doub
 // Largest x in [lo, hi] where f crosses from > 0 to <= 0, for 0 < lo < hi: f is sampled at n log-spaced
 // points (so roots spread over decades are seen), then the last such sign change is bisected.
 // f(hi) must be <= 0 for a crossing to exist.
-std::optional<double> last_downcrossing_log(const ScalarFunction& f, double lo, double hi, int n_samples = 2000);
+std::optional<double> last_downcrossing_log(const ScalarFunction& f, double lo, double hi,
+                                            int n_samples = 2000);
 
 // Grows hi geometrically (x factor) from start until pred(hi) holds; nullopt once hi exceeds limit.
 std::optional<double> expand_until(const std::function<bool(double)>& pred, double start, double factor,

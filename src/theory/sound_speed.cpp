@@ -10,7 +10,8 @@ namespace sid::theory {
 double sound_speed_from_overlap(double youngs_modulus, double poisson_ratio, double density, double radius,
                                 double initial_overlap) {
   const double m = particle_mass(radius, density);
-  const double spring = youngs_modulus * std::sqrt(2.0 * radius) / (3.0 * (1.0 - poisson_ratio * poisson_ratio));
+  const double spring =
+      youngs_modulus * std::sqrt(2.0 * radius) / (3.0 * (1.0 - poisson_ratio * poisson_ratio));
   return std::sqrt(3.0) / 2.0 * std::sqrt(spring / m * std::sqrt(initial_overlap) * 6.0 * radius * radius);
 }
 

@@ -7,7 +7,8 @@ namespace sid::theory {
 double pal_peak_force(double mass, double effective_modulus, double effective_radius, double impact_speed) {
   const double v3 = impact_speed * impact_speed * impact_speed;
   return kPalCoefficient *
-         std::pow(mass * mass * mass * effective_modulus * effective_modulus * effective_radius * v3 * v3, 0.2);
+         std::pow(mass * mass * mass * effective_modulus * effective_modulus * effective_radius * v3 * v3,
+                  0.2);
 }
 
 double energy_peak_force(double stiffness, double mass, double impact_speed) {

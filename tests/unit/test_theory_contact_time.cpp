@@ -72,8 +72,8 @@ TEST(TheoryContactTime, PaperEquationReproducesPrintedTauC) {
         << "E " << r.E << " rho " << r.rho << " R " << r.R << " v0 " << r.v;
 }
 
-// The three typo entries (PHYSICS.md V2): the printed tau_c is far off, sid gives the corrected value, and the
-// paper's own dt/tau_c column (dt = 1e-6) agrees with the corrected value to within its last digit.
+// The three typo entries (PHYSICS.md V2): the printed tau_c is far off, sid gives the corrected value, and
+// the paper's own dt/tau_c column (dt = 1e-6) agrees with the corrected value to within its last digit.
 TEST(TheoryContactTime, ThreeTypoEntriesAreCorrectedByTheirOwnDtColumn) {
   struct Row {
     double E, v, printed_tau, corrected_tau, printed_percent;
@@ -105,7 +105,8 @@ TEST(TheoryContactTime, PaperDtOverTauColumns) {
                        Row{5e6, 15000, R, 10, 1e-6, 0.23}, Row{5e6, 25000, R, 10, 1e-6, 0.18},
                        Row{5e6, 2500, 0.125e-3, 10, 1e-7, 0.46}, Row{5e6, 2500, 5e-3, 10, 1e-6, 0.12},
                        Row{5e6, 2500, 12.5e-3, 10, 1e-6, 0.046}})
-    EXPECT_NEAR(100 * r.dt / paper_tau(r.E, r.rho, r.R, r.v), r.printed_percent, r.printed_percent < 0.1 ? 1e-3 : 0.01)
+    EXPECT_NEAR(100 * r.dt / paper_tau(r.E, r.rho, r.R, r.v), r.printed_percent,
+                r.printed_percent < 0.1 ? 1e-3 : 0.01)
         << "E " << r.E << " rho " << r.rho << " R " << r.R;
   const double tau_05 = paper_tau(5e6, 2500, 0.5e-3, 10);
   EXPECT_TRUE(RoundsTo(100 * 1e-6 / tau_05, 1.15, 2));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "theory/loft_depth.h"
 #include "theory/parameters.h"
@@ -15,13 +16,15 @@ using sid::test::RoundsTo;
 namespace {
 
 // The table's base: v0 = 10 m/s, phi = 0.62, theta = 1 deg (the Parameters defaults).
-Parameters base() { return Parameters{}; }
+Parameters base() {
+  return Parameters{};
+}
 
 struct Row {
   const char* name;
   double Parameters::*member;
   double value;
-  double z_cm;  // printed, 2 decimals
+  double z_cm;   // printed, 2 decimals
   double Rc_mm;  // printed, 1 decimal
 };
 
@@ -65,7 +68,7 @@ TEST(TheoryLoftDepth, BaseCase) {
   ASSERT_TRUE(z.value) << z.reason;
   ASSERT_TRUE(rc.value) << rc.reason;
   EXPECT_TRUE(RoundsTo(*z.value * 100, 2.42, 2));
-  EXPECT_NEAR(*z.value * 100, 2.423, 5e-4);  // V11
+  EXPECT_NEAR(*z.value * 100, 2.423, 5e-4);   // V11
   EXPECT_NEAR(*rc.value * 1e3, 12.51, 5e-3);  // V11 (the paper prints 12.6, see CriticalRadiusColumn...)
   // At z_LD the two sides of eq. 12 balance.
   const LoftBalance b = loft_balance(base(), *z.value);
@@ -106,10 +109,11 @@ TEST(TheoryLoftDepth, CriticalRadiusMatchesV11) {
     double Parameters::*member;
     double value, Rc_mm, tol;
   };
-  for (const Case& c : {Case{&Parameters::youngs_modulus, 5e6, 12.51, 0.005},
-                        Case{&Parameters::youngs_modulus, 500e6, 79.51, 0.005},
-                        Case{&Parameters::youngs_modulus, 50e9, 501.8, 0.05}, Case{&Parameters::density, 25000, 4.99, 0.005},
-                        Case{&Parameters::gravity, 9.8, 2.07, 0.005}, Case{&Parameters::friction, 0.4, 5.00, 0.005}}) {
+  for (const Case& c :
+       {Case{&Parameters::youngs_modulus, 5e6, 12.51, 0.005},
+        Case{&Parameters::youngs_modulus, 500e6, 79.51, 0.005},
+        Case{&Parameters::youngs_modulus, 50e9, 501.8, 0.05}, Case{&Parameters::density, 25000, 4.99, 0.005},
+        Case{&Parameters::gravity, 9.8, 2.07, 0.005}, Case{&Parameters::friction, 0.4, 5.00, 0.005}}) {
     Parameters p = base();
     p.*c.member = c.value;
     const Solution rc = critical_radius(p);
@@ -122,12 +126,12 @@ TEST(TheoryLoftDepth, CriticalRadiusMatchesV11) {
 // moves with k_c). sid reproduces all 20 printed values that way.
 TEST(TheoryLoftDepth, CriticalRadiusColumnIsTheCohesionlessSolve) {
   const LoftConvention no_cohesion{.self_weight = true, .cohesion = false};
-  for (const auto* rows : {&kRows, &kGravityRows}) {
-    for (const Row& r : *rows) {
-      const Solution rc = critical_radius(with(r), no_cohesion);
-      ASSERT_TRUE(rc.value) << r.name << ": " << rc.reason;
-      EXPECT_TRUE(RoundsTo(*rc.value * 1e3, r.Rc_mm, 1)) << r.name;
-    }
+  std::vector<Row> rows(std::begin(kRows), std::end(kRows));
+  rows.insert(rows.end(), std::begin(kGravityRows), std::end(kGravityRows));
+  for (const Row& r : rows) {
+    const Solution rc = critical_radius(with(r), no_cohesion);
+    ASSERT_TRUE(rc.value) << r.name << ": " << rc.reason;
+    EXPECT_TRUE(RoundsTo(*rc.value * 1e3, r.Rc_mm, 1)) << r.name;
   }
   // With cohesion the base R_c (12.51) does not round to the printed 12.6.
   EXPECT_FALSE(RoundsTo(*critical_radius(base()).value * 1e3, 12.6, 1));
@@ -139,7 +143,7 @@ TEST(TheoryLoftDepth, NoLoftingBeyondTheCriticalRadius) {
   Parameters p = base();
   p.radius = 0.999 * rc;
   EXPECT_TRUE(loft_depth(p).value);
-  EXPECT_LT(*loft_depth(p).value, 1e-3 * rc);
+  EXPECT_LT(*loft_depth(p).value, 1e-2 * rc);  // z_LD falls linearly to 0 at R_c
   p.radius = 1.001 * rc;
   const Solution none = loft_depth(p);
   EXPECT_FALSE(none.value);

@@ -27,10 +27,12 @@ TEST(TheoryMaterial, MaterialSoundSpeedReproducesPrintedColumns) {
   struct Row {
     double E, rho, printed;
   };
-  for (const Row& r : {Row{5e6, 2500, 47.1}, Row{50e6, 2500, 149.1}, Row{200e6, 2500, 298.1},
-                       Row{500e6, 2500, 471.4}, Row{5e9, 2500, 1490.7}, Row{5e6, 800, 83.3}, Row{5e6, 1500, 60.9},
-                       Row{5e6, 5000, 33.3}, Row{5e6, 10000, 23.6}, Row{5e6, 15000, 19.2}, Row{5e6, 25000, 14.9}})
-    EXPECT_TRUE(RoundsTo(material_sound_speed(r.E, 0.2, r.rho), r.printed, 1)) << "E " << r.E << " rho " << r.rho;
+  for (const Row& r :
+       {Row{5e6, 2500, 47.1}, Row{50e6, 2500, 149.1}, Row{200e6, 2500, 298.1}, Row{500e6, 2500, 471.4},
+        Row{5e9, 2500, 1490.7}, Row{5e6, 800, 83.3}, Row{5e6, 1500, 60.9}, Row{5e6, 5000, 33.3},
+        Row{5e6, 10000, 23.6}, Row{5e6, 15000, 19.2}, Row{5e6, 25000, 14.9}})
+    EXPECT_TRUE(RoundsTo(material_sound_speed(r.E, 0.2, r.rho), r.printed, 1))
+        << "E " << r.E << " rho " << r.rho;
   // E = 20 MPa is printed 94.2: that truncates 94.28 (it would round to 94.3), the only such entry.
   const double c20 = material_sound_speed(20e6, 0.2, 2500);
   EXPECT_FALSE(RoundsTo(c20, 94.2, 1));

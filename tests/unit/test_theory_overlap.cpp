@@ -29,11 +29,13 @@ TEST(TheoryOverlap, PaperEq4IsTheHertzOverlap) {
     EXPECT_NEAR(k * std::pow(d, 1.5), f, 1e-12 * f);
   }
   // delta0 ~ E^{-2/3} R^{-1/3} F0^{2/3}.
-  EXPECT_NEAR(paper_initial_overlap(8 * kE, kNu, kR, 1e-3) / paper_initial_overlap(kE, kNu, kR, 1e-3), 0.25, 1e-12);
+  EXPECT_NEAR(paper_initial_overlap(8 * kE, kNu, kR, 1e-3) / paper_initial_overlap(kE, kNu, kR, 1e-3), 0.25,
+              1e-12);
 }
 
-// V8: a vertical stack, j spheres above a pair contact: F0 = j m g. Paper eq. (k_c = 0) and the cohesive solve
-// k delta^{3/2} - k_c pi (R delta - delta^2/4) = j m g (k_c = 1 kPa); floor contact with 40 above, R* = R.
+// V8: a vertical stack, j spheres above a pair contact: F0 = j m g. Paper eq. (k_c = 0) and the cohesive
+// solve k delta^{3/2} - k_c pi (R delta - delta^2/4) = j m g (k_c = 1 kPa); floor contact with 40 above, R* =
+// R.
 TEST(TheoryOverlap, SettledColumnTableV8) {
   const double m = particle_mass(kR, kRho), k = pair_hertz_stiffness(kE, kNu, kR);
   const double kw = hertz_stiffness(effective_modulus(kE, kNu), kR);

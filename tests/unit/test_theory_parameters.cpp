@@ -1,6 +1,7 @@
 // Parameter table, validation messages, and the aggregate prediction of `sid predict`.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "theory/parameters.h"
@@ -9,9 +10,9 @@
 using namespace sid::theory;
 
 TEST(TheoryParameters, NamesAndDefaultsAreThePaperBaseCase) {
-  const char* names[] = {"youngs_modulus", "poisson_ratio", "density", "radius", "piston_velocity",
-                         "packing_fraction", "gravity", "friction", "cohesion_energy_density",
-                         "scaling_coefficient", "wavefront_angle"};
+  const char* names[] = {"youngs_modulus",          "poisson_ratio",       "density",        "radius",
+                         "piston_velocity",         "packing_fraction",    "gravity",        "friction",
+                         "cohesion_energy_density", "scaling_coefficient", "wavefront_angle"};
   ASSERT_EQ(parameter_table().size(), std::size(names));
   for (std::size_t i = 0; i < std::size(names); ++i) EXPECT_EQ(parameter_table()[i].name, names[i]);
   const Parameters p;
@@ -33,15 +34,16 @@ TEST(TheoryParameters, ValidationNamesTheParameter) {
     double v;
     const char* name;
   };
-  for (const Case& c : {Case{&Parameters::poisson_ratio, 0.5, "poisson_ratio"}, Case{&Parameters::radius, -1e-3, "radius"},
-                        Case{&Parameters::youngs_modulus, 0, "youngs_modulus"},
-                        Case{&Parameters::density, std::nan(""), "density"},
-                        Case{&Parameters::packing_fraction, 1.0, "packing_fraction"},
-                        Case{&Parameters::gravity, -1, "gravity"}, Case{&Parameters::friction, -0.1, "friction"},
-                        Case{&Parameters::piston_velocity, 0, "piston_velocity"},
-                        Case{&Parameters::scaling_coefficient, 0, "scaling_coefficient"},
-                        Case{&Parameters::cohesion_energy_density, -1, "cohesion_energy_density"},
-                        Case{&Parameters::wavefront_angle, 2.0, "wavefront_angle"}}) {
+  for (const Case& c :
+       {Case{&Parameters::poisson_ratio, 0.5, "poisson_ratio"}, Case{&Parameters::radius, -1e-3, "radius"},
+        Case{&Parameters::youngs_modulus, 0, "youngs_modulus"},
+        Case{&Parameters::density, std::nan(""), "density"},
+        Case{&Parameters::packing_fraction, 1.0, "packing_fraction"},
+        Case{&Parameters::gravity, -1, "gravity"}, Case{&Parameters::friction, -0.1, "friction"},
+        Case{&Parameters::piston_velocity, 0, "piston_velocity"},
+        Case{&Parameters::scaling_coefficient, 0, "scaling_coefficient"},
+        Case{&Parameters::cohesion_energy_density, -1, "cohesion_energy_density"},
+        Case{&Parameters::wavefront_angle, 2.0, "wavefront_angle"}}) {
     const auto errors = one(c.m, c.v);
     ASSERT_EQ(errors.size(), 1u) << c.name;
     EXPECT_EQ(errors[0].rfind(c.name, 0), 0u) << errors[0];

@@ -1,6 +1,7 @@
 // Bulk sound speed c0 (paper eq. 5) and its depth average against PHYSICS.md V11 and the paper's c0 column
-// (Table "validity"). The paper's averages sit a constant 5.75 % above the continuous average (docs/theory.md):
-// the tests check c0 at depth, the ratios between cases, and that one factor explains every printed value.
+// (Table "validity"). The paper's averages sit a constant 5.75 % above the continuous average
+// (docs/theory.md): the tests check c0 at depth, the ratios between cases, and that one factor explains every
+// printed value.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,13 +22,20 @@ struct Case {
 // phi = 0.58 for the medium-filled beds (R sweep and lunar-like), 0.62 for the compact ones.
 const std::vector<Case>& paper_cases() {
   static const std::vector<Case> cases = {
-      {"base", 5e6, 2500, kR, kG, kPhi, 8.65},         {"E 50 MPa", 50e6, 2500, kR, kG, kPhi, 18.64},
-      {"E 500 MPa", 500e6, 2500, kR, kG, kPhi, 40.17}, {"E 5 GPa", 5e9, 2500, kR, kG, kPhi, 86.54},
-      {"E 50 GPa", 50e9, 2500, kR, kG, kPhi, 186.44},  {"rho 0.8", 5e6, 800, kR, kG, kPhi, 12.65},
-      {"rho 10", 5e6, 10000, kR, kG, kPhi, 5.45},      {"rho 25", 5e6, 25000, kR, kG, kPhi, 4.02},
-      {"g 0.1", 5e6, 2500, kR, 0.1, kPhi, 5.44},       {"g 3.721", 5e6, 2500, kR, 3.721, kPhi, 9.93},
-      {"g 9.8", 5e6, 2500, kR, 9.8, kPhi, 11.68},      {"R 125 um", 5e6, 2500, 0.125e-3, kG, 0.58, 5.83},
-      {"R 0.5 mm", 5e6, 2500, 0.5e-3, kG, 0.58, 7.35}, {"R 5 mm", 5e6, 2500, 5e-3, kG, 0.58, 10.78},
+      {"base", 5e6, 2500, kR, kG, kPhi, 8.65},
+      {"E 50 MPa", 50e6, 2500, kR, kG, kPhi, 18.64},
+      {"E 500 MPa", 500e6, 2500, kR, kG, kPhi, 40.17},
+      {"E 5 GPa", 5e9, 2500, kR, kG, kPhi, 86.54},
+      {"E 50 GPa", 50e9, 2500, kR, kG, kPhi, 186.44},
+      {"rho 0.8", 5e6, 800, kR, kG, kPhi, 12.65},
+      {"rho 10", 5e6, 10000, kR, kG, kPhi, 5.45},
+      {"rho 25", 5e6, 25000, kR, kG, kPhi, 4.02},
+      {"g 0.1", 5e6, 2500, kR, 0.1, kPhi, 5.44},
+      {"g 3.721", 5e6, 2500, kR, 3.721, kPhi, 9.93},
+      {"g 9.8", 5e6, 2500, kR, 9.8, kPhi, 11.68},
+      {"R 125 um", 5e6, 2500, 0.125e-3, kG, 0.58, 5.83},
+      {"R 0.5 mm", 5e6, 2500, 0.5e-3, kG, 0.58, 7.35},
+      {"R 5 mm", 5e6, 2500, 5e-3, kG, 0.58, 10.78},
       {"R 12.5 mm", 5e6, 2500, 12.5e-3, kG, 0.58, 12.56},
       {"lunar-like", 500e6, 3000, 0.125e-3, kG, 0.58, 25.47},
   };
@@ -62,8 +70,8 @@ TEST(TheorySoundSpeed, AverageIsTheDepthMeanOfEq5) {
   EXPECT_NEAR(sound_speed_depth_average(kE, kNu, kRho, kR, kPhi, kG, H), sum, 1e-6 * sum);
 }
 
-// The paper's statements after eq. 5: c0 ~ E^{1/3} rho^{-1/3}, independent of R at a given depth z, so ~R^{1/6}
-// in a channel 160 R deep.
+// The paper's statements after eq. 5: c0 ~ E^{1/3} rho^{-1/3}, independent of R at a given depth z, so
+// ~R^{1/6} in a channel 160 R deep.
 TEST(TheorySoundSpeed, ScalingsStatedByThePaper) {
   const double z = 0.1, c = sound_speed_at_depth(kE, kNu, kRho, kR, kPhi, kG, z);
   EXPECT_NEAR(sound_speed_at_depth(8 * kE, kNu, kRho, kR, kPhi, kG, z) / c, 2.0, 1e-12);

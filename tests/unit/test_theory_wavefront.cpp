@@ -11,8 +11,12 @@ using namespace sid::theory;
 
 namespace {
 constexpr double kR = 1.25e-3, kE = 5e6, kNu = 0.2, kRho = 2500;
-double mass() { return particle_mass(kR, kRho); }
-double stiffness() { return pair_hertz_stiffness(kE, kNu, kR); }
+double mass() {
+  return particle_mass(kR, kRho);
+}
+double stiffness() {
+  return pair_hertz_stiffness(kE, kNu, kR);
+}
 }  // namespace
 
 TEST(TheoryWavefront, PalPeakForceMatchesV7) {
@@ -26,7 +30,8 @@ TEST(TheoryWavefront, EnergyEstimateMatchesV7) {
   EXPECT_NEAR(energy_peak_force(stiffness(), mass(), 10.0), 2.630390, 1e-6);
   // Pal's 0.719 is 0.5605 x the energy form, i.e. C_1,1D = 0.5595 in eq. 11 (PHYSICS.md V7, to 3 digits).
   const double Es = effective_modulus(kE, kNu), Rs = effective_radius(kR);
-  EXPECT_NEAR(pal_peak_force(mass(), Es, Rs, 10.0) / energy_peak_force(stiffness(), mass(), 10.0), 0.5605, 5e-4);
+  EXPECT_NEAR(pal_peak_force(mass(), Es, Rs, 10.0) / energy_peak_force(stiffness(), mass(), 10.0), 0.5605,
+              5e-4);
 }
 
 TEST(TheoryWavefront, ThreeDimensionalForceBaseCase) {
