@@ -115,16 +115,14 @@ void Simulation::rebuild() {
   images_.build(store_, d, range_);
   nl_.build(store_, d, grid, settings_.skin);
   movers_.index(store_);
+  wall_cand_ = wall_candidates(store_, walls_, settings_.skin);
+  max_drift2_ = 0;
   for (std::size_t i = 0; i < store_.size(); ++i) store_.x_at_build[i] = store_.x[i];
   ++c_.rebuilds;
 }
 
 bool Simulation::needs_rebuild() const {
-  const double lim = 0.25 * settings_.skin * settings_.skin;
-  for (std::size_t i = 0; i < store_.n_owned(); ++i)
-    if ((settings_.movers_trigger_rebuild || !store_.mover(i)) &&
-        (store_.x[i] - store_.x_at_build[i]).squaredNorm() > lim)
-      return true;
+  if (max_drift2_ > 0.25 * settings_.skin * settings_.skin) return true;
   // Movers are checked against the box every step so that none travels far outside it.
   const Domain& d = settings_.domain;
   for (std::size_t i = 0; i < store_.n_owned(); ++i) {
@@ -140,7 +138,7 @@ void Simulation::compute_forces(bool update) {
   zero_forces(store_);
   compute_pair_forces(store_, nl_, settings_.domain, materials_, settings_.dt, update, c_.last);
   movers_.compute(store_, nl_, settings_.domain, materials_, settings_.dt, update, c_.last);
-  compute_wall_forces(store_, walls_, materials_, settings_.dt, update, c_.last);
+  compute_wall_forces(store_, walls_, wall_cand_, materials_, settings_.dt, update, c_.last);
   add_gravity(store_, settings_.gravity);
   if (settings_.viscous > 0) add_viscous(store_, settings_.viscous);
   apply_freeze(store_);
@@ -150,13 +148,19 @@ void Simulation::step() {
   if (!ready_) setup();
   const double dt = settings_.dt, dtf = 0.5 * dt;
   const std::size_t n = store_.n_owned();
+  const bool count_movers = settings_.movers_trigger_rebuild;
+  double drift2 = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double dtfm = dtf / store_.mass[i];
     store_.v[i] += dtfm * store_.f[i];
     store_.x[i] += dt * store_.v[i];
     const double dtir = dtf / (0.4 * store_.mass[i] * store_.radius[i] * store_.radius[i]);
     store_.w[i] += dtir * store_.t[i];
+    // Skin criterion in the same pass; movers only count in the LIGGGHTS-compatible schedule.
+    const double d2 = (store_.x[i] - store_.x_at_build[i]).squaredNorm();
+    if ((count_movers || !store_.mover(i)) && d2 > drift2) drift2 = d2;
   }
+  max_drift2_ = drift2;
   if (needs_rebuild()) rebuild();
   else images_.update(store_);
   compute_forces(true);

@@ -88,6 +88,8 @@ class Simulation {
   PeriodicImages images_;
   NeighborList nl_;
   MoverContacts movers_;
+  WallCandidates wall_cand_;
+  double max_drift2_ = 0;  // largest squared displacement since the last build, from the drift loop
   StepCounters c_;
   double range_ = 0;  // pair cutoff + skin
   bool ready_ = false;

@@ -138,14 +138,25 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
   }
 }
 
-void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, const MaterialTable& mt,
-                         double dt, bool update, ForcePassStats& st) {
+WallCandidates wall_candidates(const ParticleStore& s, const std::vector<PlaneWall>& walls, double skin) {
+  WallCandidates c(walls.size());
+  for (std::size_t q = 0; q < walls.size(); ++q)
+    for (std::size_t i = 0; i < s.n_owned(); ++i) {
+      if (s.frozen(i)) continue;  // wall forces on frozen particles are discarded
+      if ((s.x[i] - walls[q].point).dot(walls[q].normal) < s.radius[i] + skin)
+        c[q].push_back(static_cast<std::int32_t>(i));
+    }
+  return c;
+}
+
+void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, const WallCandidates& cand,
+                         const MaterialTable& mt, double dt, bool update, ForcePassStats& st) {
   const int nw = static_cast<int>(walls.size());
   ContactOutput out;
   for (int q = 0; q < nw; ++q) {
     const PlaneWall& wall = walls[q];
     const std::uint8_t bit = static_cast<std::uint8_t>(1u << q);
-    for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    for (const std::int32_t i : cand[q]) {
       const double dist = (s.x[i] - wall.point).dot(wall.normal);
       if (dist >= s.radius[i]) {
         if (s.wall_touch[i] & bit) {  // LIGGGHTS' wall model forgets the contact once it separates
@@ -154,7 +165,6 @@ void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, 
         }
         continue;
       }
-      if (s.frozen(i)) continue;  // force would be zeroed by freeze anyway
       s.wall_touch[i] |= bit;
       if (wall_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], wall.point, wall.normal, Vec3::Zero(),
                              mt.pair(s.species[i], wall.species), dt, s.wall_history[i * nw + q], out, update)) {

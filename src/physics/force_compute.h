@@ -35,8 +35,11 @@ class MoverContacts {
 void zero_forces(ParticleStore& s);
 void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
                          bool update, ForcePassStats& st);
-void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, const MaterialTable& mt,
-                         double dt, bool update, ForcePassStats& st);
+// Particles that may touch each wall before the next rebuild (centre within R + skin of the plane).
+using WallCandidates = std::vector<std::vector<std::int32_t>>;
+WallCandidates wall_candidates(const ParticleStore& s, const std::vector<PlaneWall>& walls, double skin);
+void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, const WallCandidates& cand,
+                         const MaterialTable& mt, double dt, bool update, ForcePassStats& st);
 void add_gravity(ParticleStore& s, const Vec3& g);
 void add_viscous(ParticleStore& s, double gamma);
 void apply_freeze(ParticleStore& s);
