@@ -11,6 +11,7 @@ MaterialTable::MaterialTable(const std::vector<Species>& species, const Interact
       c.E_eff = effective_youngs(species[a], species[b]);
       c.G_eff = effective_shear(species[a], species[b]);
       c.damping_factor = damping;
+      c.shear_damping_ratio = std::sqrt(4.0 * c.G_eff / c.E_eff);
       c.friction = ip.friction;
       c.rolling_friction = ip.rolling_friction;
       c.rolling_damping = ip.rolling_damping;

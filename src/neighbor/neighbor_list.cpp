@@ -22,7 +22,7 @@ void NeighborList::save_histories(const ParticleStore& s) {
   for (std::size_t r = 0; r + 1 < row_start.size(); ++r) {
     const std::int32_t a = row_particle[r];
     for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k)
-      if (touching[k] && !history[k].empty()) saved_.emplace_back(key_of(s, a, partner_index(k)), history[k]);
+      if (touched_pass[k] == pass && !history[k].empty()) saved_.emplace_back(key_of(s, a, partner_index(k)), history[k]);
   }
   std::sort(saved_.begin(), saved_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
 }
@@ -89,7 +89,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   }
   // Carry histories over.
   history.assign(partner.size(), ContactHistory{});
-  touching.assign(partner.size(), 0);
+  touched_pass.assign(partner.size(), 0);
   if (!saved_.empty()) {
     for (std::size_t r = 0; r < binned.size(); ++r) {
       const std::int32_t a = row_particle[r];

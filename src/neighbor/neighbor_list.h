@@ -34,9 +34,11 @@ class NeighborList {
   static constexpr std::uint32_t kLowerId = 0x80000000u;
   std::int32_t partner_index(std::size_t k) const { return static_cast<std::int32_t>(partner[k] & ~kLowerId); }
   std::vector<ContactHistory> history;     // per entry, oriented from the lower to the higher global id
-  // Per entry: touching at the last force pass. A separated pair keeps its history while it stays in the list
-  // (LIGGGHTS 3.8), but only touching pairs carry it across a rebuild.
-  std::vector<std::uint8_t> touching;
+  // Per entry: number of the last force pass in which the pair touched (pass counter below), so no per-step
+  // clearing is needed. A separated pair keeps its history while it stays in the list (LIGGGHTS 3.8), but
+  // only pairs touching at the last pass carry it across a rebuild.
+  std::vector<std::uint32_t> touched_pass;
+  std::uint32_t pass = 1;  // incremented by every force pass
 
   // Binning of the last build (also used to find movers' partners).
   CellGrid grid;
@@ -47,7 +49,7 @@ class NeighborList {
   // Builds the list for all non-mover particles of `s` (owned and ghost). `skin` widens the pair cutoff.
   // Histories of pairs present before are carried over by PairKey.
   void build(const ParticleStore& s, const Domain& d, const CellGrid& g, double skin);
-  // Saves the histories of touching pairs by PairKey (call before the store is reordered).
+  // Saves the histories of pairs touching at the last pass, by PairKey (call before the store is reordered).
   void save_histories(const ParticleStore& s);
   std::size_t pairs() const { return partner.size(); }
   // Work arrays of the force loop (kept to avoid reallocation every step).

@@ -83,9 +83,11 @@ SID_HOT_INLINE void tangential_rolling(const double* n, double Fn, double kt, do
     for (int k = 0; k < 3; ++k) xi[k] -= rsht * n[k];
   }
   for (int k = 0; k < 3; ++k) Ft[k] = -kt * xi[k];
-  const double shear = kt * std::sqrt(dot3(xi, xi));
   const double cap = pc.friction * absFn;
-  if (shear > cap) {
+  // |kt xi| > cap compared in squares: the square root is only needed on the (rare) sliding branch.
+  const double shear2 = kt * kt * dot3(xi, xi);
+  if (shear2 > cap * cap) {
+    const double shear = std::sqrt(shear2);
     if (shear != 0.0) {
       const double ratio = cap / shear;
       for (int k = 0; k < 3; ++k) Ft[k] *= ratio;
@@ -103,12 +105,12 @@ SID_HOT_INLINE void tangential_rolling(const double* n, double Fn, double kt, do
   }
   const double kr = rolling_stiffness(kn, pc.rolling_friction, R_eff);
   for (int k = 0; k < 3; ++k) M[k] = Mh[k] + (kr * dt) * dw[k];
-  const double mag = std::sqrt(dot3(M, M));
+  const double mag2 = dot3(M, M);
   const double mmax = absFn * R_eff * pc.rolling_friction;
   // The setup pass (update = false) computes the torque but stores nothing, as LIGGGHTS' does (verified
   // step by step against liggghts 3.8.0 on a spinning sphere resting on a wall).
-  if (mag > mmax) {
-    const double factor = mmax / mag;
+  if (mag2 > mmax * mmax) {
+    const double factor = mmax / std::sqrt(mag2);
     for (int k = 0; k < 3; ++k) M[k] *= factor;  // full mobilisation: no damping
     if (update)
       for (int k = 0; k < 3; ++k) Mh[k] = M[k];
@@ -138,8 +140,13 @@ SID_HOT_INLINE bool pair_contact_state(const Vec3& xi, const Vec3& vi, const Vec
   const double n[3] = {d[0] * rinv, d[1] * rinv, d[2] * rinv};
   const double delta = Rs - r;
   const double ci = Ri - 0.5 * delta, cj = Rj - 0.5 * delta;
-  const double R_eff = Ri * Rj / Rs;
-  const double m_eff = effective_mass(mi, mj, fi, fj);
+  // R*, m* and the rolling inertia share one division (they are all harmonic means).
+  const double Ii = mi * Ri * Ri, Ij = mj * Rj * Rj;
+  const double ms = mi + mj, Is = Ii + Ij;
+  const double inv = 1.0 / (Rs * ms * Is);
+  const double R_eff = Ri * Rj * (ms * Is) * inv;
+  const double m_eff = fi ? mj : (fj ? mi : mi * mj * (Rs * Is) * inv);  // frozen partner: infinite mass
+  const double I_r = 1.4 * Ii * Ij * (Rs * ms) * inv;
   const double vrel[3] = {vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]};
   const double vn = detail::dot3(vrel, n);
   const double wsum[3] = {ci * wi[0] + cj * wj[0], ci * wi[1] + cj * wj[1], ci * wi[2] + cj * wj[2]};
@@ -151,12 +158,13 @@ SID_HOT_INLINE bool pair_contact_state(const Vec3& xi, const Vec3& vi, const Vec
   const double Sn = 2.0 * pc.E_eff * sq, St = 8.0 * pc.G_eff * sq;
   const double kn = 4.0 / 3.0 * pc.E_eff * sq;
   const double gn = pc.damping_factor * std::sqrt(Sn * m_eff);
-  const double gt = pc.damping_factor * std::sqrt(St * m_eff);
+  const double gt = gn * pc.shear_damping_ratio;  // sqrt(St m*) = sqrt(Sn m*) sqrt(4 G*/E*)
   const double Fn = kn * delta - gn * vn;  // unclamped: may be attractive at the end of a damped contact
-  const double Fcoh = pc.cohesion != 0.0 ? -pc.cohesion * sjkr_area_pair(r, Ri, Rj) : 0.0;
+  // SJKR lens area -(pi/4)(r-Ri-Rj)(r+Ri-Rj)(r-Ri+Rj)(r+Ri+Rj)/r^2, with 1/r^2 from rinv.
+  const double Fcoh = pc.cohesion != 0.0 ? pc.cohesion * (M_PI / 4.0) * ((r - Rs) * (r + Ri - Rj) * (r - Ri + Rj) *
+                                                                           (r + Rs)) * (rinv * rinv)
+                                         : 0.0;
 
-  const double Ii = mi * Ri * Ri, Ij = mj * Rj * Rj;
-  const double I_r = 1.4 * Ii * Ij / (Ii + Ij);
   double dw[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
   double Ft[3], M[3];
   detail::tangential_rolling(n, Fn, St, gt, kn, R_eff, I_r, vtr, dw, torsion, pc, dt, update, h.xi.data(),

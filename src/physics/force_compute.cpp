@@ -63,11 +63,11 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       cand[nc] = static_cast<std::uint32_t>(k);
       cand_row[nc] = a;
       nc += maybe;
-      nl.touching[k] = 0;
     }
   }
   // Pass 2: the contacts, in list order, so every particle still sums its contributions in partner-key order.
   ContactOutput out;
+  const std::uint32_t pass = ++nl.pass;
   for (std::size_t c = 0; c < nc; ++c) {
     const std::uint32_t k = cand[c];
     const std::int32_t a = cand_row[c];
@@ -76,8 +76,8 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     const bool swap = e & NeighborList::kLowerId;
     const std::size_t i = swap ? b : a, j = swap ? a : b;
     const bool touch = canonical_contact(s, i, j, d, mt, dt, update, nl.history[k], out);
-    nl.touching[k] = touch;
     if (touch) {
+      nl.touched_pass[k] = pass;
       s.f[i] += out.force_i;
       s.f[j] -= out.force_i;
       s.t[i] += out.torque_i;
