@@ -11,7 +11,7 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SID_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(SID_NATIVE "Tune for the build machine (-march=native)" OFF)
+option(SID_NATIVE "Tune for the build machine (-march=native; the release preset turns it on)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(SID_NATIVE)
