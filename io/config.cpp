@@ -1,11 +1,11 @@
 #include "io/config.h"
 
+#include <toml++/toml.h>
+
 #include <cmath>
 #include <filesystem>
 #include <set>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 #include "io/config_schema.h"
 
@@ -72,9 +72,12 @@ class TableReader {
       fail(key, "expected an array of " + std::to_string(size) + " numbers");
     std::vector<double> out;
     for (const auto& e : *a) {
-      if (auto v = e.value_exact<double>()) out.push_back(*v);
-      else if (auto vi = e.value_exact<std::int64_t>()) out.push_back(static_cast<double>(*vi));
-      else fail(key, "array elements must be numbers");
+      if (auto v = e.value_exact<double>())
+        out.push_back(*v);
+      else if (auto vi = e.value_exact<std::int64_t>())
+        out.push_back(static_cast<double>(*vi));
+      else
+        fail(key, "array elements must be numbers");
     }
     return out;
   }
@@ -85,8 +88,10 @@ class TableReader {
     if (!a) fail(key, "expected an array of strings");
     std::vector<std::string> out;
     for (const auto& e : *a) {
-      if (auto v = e.value_exact<std::string>()) out.push_back(*v);
-      else fail(key, "array elements must be strings");
+      if (auto v = e.value_exact<std::string>())
+        out.push_back(*v);
+      else
+        fail(key, "array elements must be strings");
     }
     return out;
   }
@@ -97,8 +102,10 @@ class TableReader {
     if (!a) fail(key, "expected an array of integers");
     std::vector<std::int64_t> out;
     for (const auto& e : *a) {
-      if (auto v = e.value_exact<std::int64_t>()) out.push_back(*v);
-      else fail(key, "array elements must be integers");
+      if (auto v = e.value_exact<std::int64_t>())
+        out.push_back(*v);
+      else
+        fail(key, "array elements must be integers");
     }
     return out;
   }
@@ -126,13 +133,20 @@ class TableReader {
  private:
   static std::string type_name(const toml::node& n) {
     switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a float";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "a date/time";
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a float";
+      case toml::node_type::boolean:
+        return "a boolean";
+      case toml::node_type::array:
+        return "an array";
+      case toml::node_type::table:
+        return "a table";
+      default:
+        return "a date/time";
     }
   }
   const toml::table& t_;
@@ -211,7 +225,8 @@ RunConfig load_config(const std::string& path) {
   }
   if (c.species.empty()) c.species.push_back(Species{"base"});
   if (c.species.size() > 3)
-    throw ConfigError(path + ": at most 3 [[species]] are supported (got " + std::to_string(c.species.size()) + ")");
+    throw ConfigError(path + ": at most 3 [[species]] are supported (got " +
+                      std::to_string(c.species.size()) + ")");
   auto species_index = [&](TableReader& r, const std::string& key, const std::string& name) {
     for (std::size_t k = 0; k < c.species.size(); ++k)
       if (c.species[k].name == name) return static_cast<int>(k);
@@ -302,7 +317,8 @@ RunConfig load_config(const std::string& path) {
       c.initial = p.string();
     }
     if (auto fd = r.string("final_dump")) {
-      if (fd->empty() || fd->find('/') != std::string::npos) r.fail("final_dump", "must be a plain file name");
+      if (fd->empty() || fd->find('/') != std::string::npos)
+        r.fail("final_dump", "must be a plain file name");
       c.final_dump = *fd;
     }
     if (auto v = r.number("impact_speed")) {
@@ -310,9 +326,12 @@ RunConfig load_config(const std::string& path) {
       c.impact_speed = *v;
     }
     if (auto lp = r.string("lost_particles")) {
-      if (*lp == "error") c.sim.lost = LostPolicy::kError;
-      else if (*lp == "delete") c.sim.lost = LostPolicy::kDelete;
-      else r.fail("lost_particles", "must be \"error\" or \"delete\"");
+      if (*lp == "error")
+        c.sim.lost = LostPolicy::kError;
+      else if (*lp == "delete")
+        c.sim.lost = LostPolicy::kDelete;
+      else
+        r.fail("lost_particles", "must be \"error\" or \"delete\"");
     }
     if (auto de = r.integer("dump_every")) {
       if (*de < 0) r.fail("dump_every", "must be >= 0");
@@ -341,8 +360,10 @@ RunConfig load_config(const std::string& path) {
       throw ConfigError(where(path, t->source()) + ": [generate] count: missing value (required for " +
                         g.pattern + ")");
     g.count = count.value_or(0);
-    if (auto reg = r.numbers("region", 6)) g.region = region_of(r, "region", *reg);
-    else g.region = {d.lo[0], d.hi[0], d.lo[1], d.hi[1], d.lo[2], d.hi[2]};
+    if (auto reg = r.numbers("region", 6))
+      g.region = region_of(r, "region", *reg);
+    else
+      g.region = {d.lo[0], d.hi[0], d.lo[1], d.hi[1], d.lo[2], d.hi[2]};
     g.spacing = r.non_negative("spacing", 0);
     if (auto s = r.integer("seed")) g.seed = static_cast<std::uint64_t>(*s);
     if (auto v = r.numbers("velocity", 3)) g.velocity = Vec3((*v)[0], (*v)[1], (*v)[2]);
@@ -356,7 +377,10 @@ RunConfig load_config(const std::string& path) {
   if (c.generate)
     for (int a = 0; a < 3; ++a)
       if (!c.box_given[a])
-        throw ConfigError(path + ": [domain] " + std::string(a == 0 ? "length" : a == 1 ? "width" : "height") +
+        throw ConfigError(path + ": [domain] " +
+                          std::string(a == 0   ? "length"
+                                      : a == 1 ? "width"
+                                               : "height") +
                           ": missing value (required with [generate])");
 
   // [[set]]
@@ -389,7 +413,8 @@ std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r
     for (int b = 0; b < n; ++b) {
       const double Rb = r_min > 0 ? r_min : mt.species(b).radius;
       const double mb = 4.0 / 3.0 * M_PI * Rb * Rb * Rb * mt.species(b).density;
-      tau = std::min(tau, hertz_contact_time(ma * mb / (ma + mb), mt.pair(a, b).E_eff, Ra * Rb / (Ra + Rb), speed));
+      tau = std::min(
+          tau, hertz_contact_time(ma * mb / (ma + mb), mt.pair(a, b).E_eff, Ra * Rb / (Ra + Rb), speed));
     }
     tau = std::min(tau, hertz_contact_time(ma, mt.pair(a, c.sim.wall_species).E_eff, Ra, speed));
   }
@@ -408,24 +433,35 @@ std::string config_echo(const RunConfig& c) {
   const Domain& d = c.sim.domain;
   toml::array walls;
   for (const auto& w : c.sim.walls) walls.push_back(w);
-  root.insert("domain", toml::table{{"origin", toml::array{d.lo[0], d.lo[1], d.lo[2]}},
-                                    {"length", d.length(0)}, {"width", d.length(1)}, {"height", d.length(2)},
-                                    {"periodic_x", d.periodic[0]}, {"periodic_y", d.periodic[1]},
-                                    {"periodic_z", d.periodic[2]}, {"walls", walls},
-                                    {"wall_species", c.species[c.sim.wall_species].name},
-                                    {"gravity", toml::array{c.sim.gravity[0], c.sim.gravity[1], c.sim.gravity[2]}}});
+  root.insert("domain",
+              toml::table{{"origin", toml::array{d.lo[0], d.lo[1], d.lo[2]}},
+                          {"length", d.length(0)},
+                          {"width", d.length(1)},
+                          {"height", d.length(2)},
+                          {"periodic_x", d.periodic[0]},
+                          {"periodic_y", d.periodic[1]},
+                          {"periodic_z", d.periodic[2]},
+                          {"walls", walls},
+                          {"wall_species", c.species[c.sim.wall_species].name},
+                          {"gravity", toml::array{c.sim.gravity[0], c.sim.gravity[1], c.sim.gravity[2]}}});
   toml::array sp;
   for (const auto& s : c.species)
-    sp.push_back(toml::table{{"name", s.name}, {"radius", s.radius}, {"density", s.density},
-                             {"youngs_modulus", s.youngs_modulus}, {"poisson_ratio", s.poisson_ratio}});
+    sp.push_back(toml::table{{"name", s.name},
+                             {"radius", s.radius},
+                             {"density", s.density},
+                             {"youngs_modulus", s.youngs_modulus},
+                             {"poisson_ratio", s.poisson_ratio}});
   root.insert("species", sp);
   const InteractionParams& ip = c.interaction;
-  root.insert("interaction", toml::table{{"restitution", ip.restitution}, {"friction", ip.friction},
+  root.insert("interaction", toml::table{{"restitution", ip.restitution},
+                                         {"friction", ip.friction},
                                          {"rolling_friction", ip.rolling_friction},
                                          {"rolling_damping", ip.rolling_damping},
                                          {"cohesion_energy_density", ip.cohesion_energy_density},
                                          {"torsion", ip.torsion}});
-  toml::table run{{"timestep", c.sim.dt}, {"steps", static_cast<std::int64_t>(c.steps)}, {"skin", c.sim.skin},
+  toml::table run{{"timestep", c.sim.dt},
+                  {"steps", static_cast<std::int64_t>(c.steps)},
+                  {"skin", c.sim.skin},
                   {"final_dump", c.final_dump},
                   {"lost_particles", c.sim.lost == LostPolicy::kError ? "error" : "delete"},
                   {"movers_trigger_rebuild", c.sim.movers_trigger_rebuild},
@@ -438,12 +474,15 @@ std::string config_echo(const RunConfig& c) {
   root.insert("run", run);
   if (c.generate) {
     const GeneratorSpec& g = *c.generate;
-    root.insert("generate", toml::table{{"pattern", g.pattern}, {"species", c.species[g.species].name},
-                                        {"count", g.count},
-                                        {"region", toml::array{g.region[0], g.region[1], g.region[2], g.region[3],
-                                                               g.region[4], g.region[5]}},
-                                        {"spacing", g.spacing}, {"seed", static_cast<std::int64_t>(g.seed)},
-                                        {"velocity", toml::array{g.velocity[0], g.velocity[1], g.velocity[2]}}});
+    root.insert("generate",
+                toml::table{{"pattern", g.pattern},
+                            {"species", c.species[g.species].name},
+                            {"count", g.count},
+                            {"region", toml::array{g.region[0], g.region[1], g.region[2], g.region[3],
+                                                   g.region[4], g.region[5]}},
+                            {"spacing", g.spacing},
+                            {"seed", static_cast<std::int64_t>(g.seed)},
+                            {"velocity", toml::array{g.velocity[0], g.velocity[1], g.velocity[2]}}});
   }
   toml::array sets;
   for (const auto& op : c.sets) {
@@ -457,7 +496,8 @@ std::string config_echo(const RunConfig& c) {
       const auto& b = *op.region;
       t.insert("region", toml::array{b[0], b[1], b[2], b[3], b[4], b[5]});
     }
-    if (op.velocity) t.insert("velocity", toml::array{(*op.velocity)[0], (*op.velocity)[1], (*op.velocity)[2]});
+    if (op.velocity)
+      t.insert("velocity", toml::array{(*op.velocity)[0], (*op.velocity)[1], (*op.velocity)[2]});
     if (op.omega) t.insert("omega", toml::array{(*op.omega)[0], (*op.omega)[1], (*op.omega)[2]});
     if (op.frozen) t.insert("frozen", *op.frozen);
     sets.push_back(t);

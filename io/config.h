@@ -27,13 +27,13 @@ struct SetOp {
 };
 
 struct RunConfig {
-  std::string path;                // the config file
-  SimulationSettings sim;          // domain (box filled from the data file if not given), walls, g, dt, skin
+  std::string path;        // the config file
+  SimulationSettings sim;  // domain (box filled from the data file if not given), walls, g, dt, skin
   bool box_given[3] = {false, false, false};
   std::vector<Species> species;
   InteractionParams interaction;
   std::uint64_t steps = 0;
-  std::string initial;             // resolved data-file path; empty when [generate] is used
+  std::string initial;  // resolved data-file path; empty when [generate] is used
   std::optional<GeneratorSpec> generate;
   std::vector<SetOp> sets;
   std::string final_dump = "final.dump";
@@ -41,7 +41,7 @@ struct RunConfig {
   std::uint64_t thermo_every = 0;  // 0 = steps / 100
   std::uint64_t dump_every = 0;    // 0 = no trajectory
   double progress_seconds = 5.0;
-  std::string wall_species;        // name; empty = first species
+  std::string wall_species;  // name; empty = first species
   bool skin_given = false;
   int timestep_line = 0;
 };

@@ -9,7 +9,8 @@ const std::vector<SchemaEntry>& config_schema() {
   static const std::vector<SchemaEntry> s = {
       {"domain", "length", "float", "m", "from the data file", "box extent along x (channel length)"},
       {"domain", "width", "float", "m", "from the data file", "box extent along y (channel width)"},
-      {"domain", "height", "float", "m", "from the data file", "box extent along z; the top is a free surface"},
+      {"domain", "height", "float", "m", "from the data file",
+       "box extent along z; the top is a free surface"},
       {"domain", "origin", "float[3]", "m", "[0, 0, 0] or the data file's lower corner", "lower box corner"},
       {"domain", "periodic_y", "bool", "-", "true", "periodic width (y)"},
       {"domain", "periodic_x", "bool", "-", "false", "periodic length (x); needs no x walls"},
@@ -19,9 +20,12 @@ const std::vector<SchemaEntry>& config_schema() {
       {"domain", "wall_species", "string", "-", "the first species", "material of the walls"},
       {"domain", "gravity", "float[3] or float", "m/s^2", "[0, 0, -1.625]",
        "gravitational acceleration vector; a single number g means [0, 0, -g]"},
-      {"species", "name", "string", "-", "required", "species name; the k-th [[species]] is data-file type k"},
-      {"species", "radius", "float", "m", "1.25e-3", "radius used by generators (data files carry their own)"},
-      {"species", "density", "float", "kg/m^3", "2500", "grain density (generators; data files carry their own)"},
+      {"species", "name", "string", "-", "required",
+       "species name; the k-th [[species]] is data-file type k"},
+      {"species", "radius", "float", "m", "1.25e-3",
+       "radius used by generators (data files carry their own)"},
+      {"species", "density", "float", "kg/m^3", "2500",
+       "grain density (generators; data files carry their own)"},
       {"species", "youngs_modulus", "float", "Pa", "5e6", "Young's modulus E"},
       {"species", "poisson_ratio", "float", "-", "0.2", "Poisson ratio nu, in (-1, 0.5)"},
       {"interaction", "restitution", "float", "-", "0.55", "coefficient of restitution e, in (0.05, 1]"},
@@ -33,7 +37,8 @@ const std::vector<SchemaEntry>& config_schema() {
       {"interaction", "torsion", "bool", "-", "true", "resist twisting in particle pairs (torsionTorque on)"},
       {"run", "timestep", "float", "s", "1e-6", "time step; > 2 % of the Hertz contact time is an error"},
       {"run", "steps", "integer", "-", "required", "number of time steps"},
-      {"run", "skin", "float", "m", "max radius / 2", "Verlet skin; lists are rebuilt after a move of skin/2"},
+      {"run", "skin", "float", "m", "max radius / 2",
+       "Verlet skin; lists are rebuilt after a move of skin/2"},
       {"run", "initial", "string", "-", "none ([generate] then)",
        "LIGGGHTS read_data file (atom_style granular), relative to this file"},
       {"run", "final_dump", "string", "-", "final.dump", "LIGGGHTS-style text dump of the final state"},
@@ -47,10 +52,13 @@ const std::vector<SchemaEntry>& config_schema() {
        "rebuild neighbor lists when a frozen mover moved skin/2, as LIGGGHTS does (for exact comparisons)"},
       {"run", "thermo_every", "integer", "steps", "steps / 100", "interval of thermo.csv rows"},
       {"run", "progress_seconds", "float", "s", "5", "wall-clock interval of progress lines"},
-      {"generate", "pattern", "string", "-", "random", "random (non-overlapping), cubic (lattice), chain (along x)"},
+      {"generate", "pattern", "string", "-", "random",
+       "random (non-overlapping), cubic (lattice), chain (along x)"},
       {"generate", "species", "string", "-", "the first species", "species of the generated particles"},
-      {"generate", "count", "integer", "-", "required for random and chain", "number of particles (cubic: 0 = fill)"},
-      {"generate", "region", "float[6]", "m", "the whole box", "xlo xhi ylo yhi zlo zhi of the generated bed"},
+      {"generate", "count", "integer", "-", "required for random and chain",
+       "number of particles (cubic: 0 = fill)"},
+      {"generate", "region", "float[6]", "m", "the whole box",
+       "xlo xhi ylo yhi zlo zhi of the generated bed"},
       {"generate", "spacing", "float", "m", "one diameter", "cubic/chain centre distance"},
       {"generate", "seed", "integer", "-", "1", "random seed"},
       {"generate", "velocity", "float[3]", "m/s", "[0, 0, 0]", "initial velocity"},
@@ -81,7 +89,8 @@ std::string schema_text() {
       last = e.table;
     }
     o << "  " << std::left << std::setw(24) << e.key << std::setw(18) << e.type << std::setw(8) << e.unit
-      << "default: " << e.fallback << "\n" << std::string(26, ' ') << e.meaning << "\n";
+      << "default: " << e.fallback << "\n"
+      << std::string(26, ' ') << e.meaning << "\n";
   }
   return o.str();
 }

@@ -7,11 +7,11 @@
 namespace sid {
 
 struct SchemaEntry {
-  std::string table;    // "domain", "species" (array of tables), ...
+  std::string table;  // "domain", "species" (array of tables), ...
   std::string key;
-  std::string type;     // float, integer, bool, string, float[3], float[6], string[], integer[]
+  std::string type;  // float, integer, bool, string, float[3], float[6], string[], integer[]
   std::string unit;
-  std::string fallback; // default as text, "required" or a description of the automatic value
+  std::string fallback;  // default as text, "required" or a description of the automatic value
   std::string meaning;
 };
 

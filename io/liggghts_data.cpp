@@ -91,11 +91,12 @@ DataFile read_liggghts_data(const std::string& path) {
   }
   if (n_atoms < 0) throw std::runtime_error(path + ": no 'atoms' count in the header");
   if (static_cast<std::int64_t>(d.atoms.size()) != n_atoms)
-    throw std::runtime_error(path + ": header says " + std::to_string(n_atoms) + " atoms, Atoms section has " +
-                             std::to_string(d.atoms.size()));
+    throw std::runtime_error(path + ": header says " + std::to_string(n_atoms) +
+                             " atoms, Atoms section has " + std::to_string(d.atoms.size()));
   for (int a = 0; a < 3; ++a)
-    if (!box[a]) throw std::runtime_error(path + ": missing " + std::string(1, char('x' + a)) + "lo " +
-                                          std::string(1, char('x' + a)) + "hi line");
+    if (!box[a])
+      throw std::runtime_error(path + ": missing " + std::string(1, char('x' + a)) + "lo " +
+                               std::string(1, char('x' + a)) + "hi line");
   return d;
 }
 
@@ -104,15 +105,15 @@ void write_liggghts_data(const std::string& path, const DataFile& d, const std::
   FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot write");
   std::fprintf(f, "%s\n\n%zu atoms\n%d atom types\n\n", title.c_str(), d.atoms.size(), d.atom_types);
-  std::fprintf(f, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms\n\n", d.lo[0], d.hi[0],
-               d.lo[1], d.hi[1], d.lo[2], d.hi[2]);
+  std::fprintf(f, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms\n\n", d.lo[0],
+               d.hi[0], d.lo[1], d.hi[1], d.lo[2], d.hi[2]);
   for (const auto& a : d.atoms)
-    std::fprintf(f, "%lld %d %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(a.id), a.type, a.diameter,
-                 a.density, a.x[0], a.x[1], a.x[2]);
+    std::fprintf(f, "%lld %d %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(a.id), a.type,
+                 a.diameter, a.density, a.x[0], a.x[1], a.x[2]);
   std::fprintf(f, "\nVelocities\n\n");
   for (const auto& a : d.atoms)
-    std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(a.id), a.v[0], a.v[1],
-                 a.v[2], a.w[0], a.w[1], a.w[2]);
+    std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(a.id), a.v[0],
+                 a.v[1], a.v[2], a.w[0], a.w[1], a.w[2]);
   if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0)
     throw std::runtime_error(path + ": write failed");
 }

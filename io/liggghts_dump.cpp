@@ -21,7 +21,8 @@ DumpFrame dump_frame(const Simulation& sim) {
   fr.atoms.reserve(s.n_owned());
   for (std::size_t i = 0; i < s.n_owned(); ++i)
     fr.atoms.push_back({s.id[i], s.species[i] + 1, s.x[i], s.v[i], s.f[i], s.w[i], s.radius[i]});
-  std::sort(fr.atoms.begin(), fr.atoms.end(), [](const DumpAtom& a, const DumpAtom& b) { return a.id < b.id; });
+  std::sort(fr.atoms.begin(), fr.atoms.end(),
+            [](const DumpAtom& a, const DumpAtom& b) { return a.id < b.id; });
   return fr;
 }
 
@@ -34,13 +35,13 @@ void write_dump(const std::string& path, const DumpFrame& fr) {
     throw std::runtime_error(path + ": dump write failed");
 }
 
-void append_dump(std::FILE* f, const DumpFrame& fr) {  std::fprintf(f, "ITEM: TIMESTEP\n%llu\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS %s\n",
+void append_dump(std::FILE* f, const DumpFrame& fr) {
+  std::fprintf(f, "ITEM: TIMESTEP\n%llu\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS %s\n",
                static_cast<unsigned long long>(fr.timestep), fr.atoms.size(), fr.bounds.c_str());
   for (int a = 0; a < 3; ++a) std::fprintf(f, "%.17g %.17g\n", fr.lo[a], fr.hi[a]);
   std::fprintf(f, "ITEM: ATOMS id type x y z vx vy vz fx fy fz omegax omegay omegaz radius\n");
   for (const auto& a : fr.atoms)
-    std::fprintf(f,
-                 "%lld %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+    std::fprintf(f, "%lld %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
                  static_cast<long long>(a.id), a.type, a.x[0], a.x[1], a.x[2], a.v[0], a.v[1], a.v[2], a.f[0],
                  a.f[1], a.f[2], a.w[0], a.w[1], a.w[2], a.radius);
 }
@@ -95,7 +96,8 @@ DumpFrame read_dump(const std::string& path) {
       break;
     }
   }
-  std::sort(fr.atoms.begin(), fr.atoms.end(), [](const DumpAtom& a, const DumpAtom& b) { return a.id < b.id; });
+  std::sort(fr.atoms.begin(), fr.atoms.end(),
+            [](const DumpAtom& a, const DumpAtom& b) { return a.id < b.id; });
   return fr;
 }
 

@@ -1,8 +1,7 @@
 #pragma once
 // summary.json of a run directory (nlohmann::json).
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace sid {
 void write_json_atomic(const std::string& path, const nlohmann::json& j);

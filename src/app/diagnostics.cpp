@@ -34,7 +34,8 @@ EnergyReport energy_report(const Simulation& sim) {
       e.max_overlap_ratio = std::max(e.max_overlap_ratio, delta / std::min(s.radius[a], s.radius[b]));
       const double R_eff = s.radius[a] * s.radius[b] / rs;
       const double k_h = hertz_stiffness(mt.pair(s.species[a], s.species[b]).E_eff, R_eff);
-      const double both = (static_cast<std::size_t>(a) < s.n_owned()) + (static_cast<std::size_t>(b) < s.n_owned());
+      const double both =
+          (static_cast<std::size_t>(a) < s.n_owned()) + (static_cast<std::size_t>(b) < s.n_owned());
       e.elastic += 0.5 * both * 0.4 * k_h * delta * delta * std::sqrt(delta);
     }
   }

@@ -19,7 +19,8 @@ std::int64_t generate_particles(Simulation& sim, const GeneratorSpec& g) {
   };
   if (g.pattern == "chain") {
     const double s = g.spacing > 0 ? g.spacing : 2 * R;
-    for (std::int64_t k = 0; k < g.count; ++k) add(Vec3(b[0] + R + k * s, 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5])));
+    for (std::int64_t k = 0; k < g.count; ++k)
+      add(Vec3(b[0] + R + k * s, 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5])));
     return placed;
   }
   if (g.pattern == "cubic") {
@@ -35,7 +36,8 @@ std::int64_t generate_particles(Simulation& sim, const GeneratorSpec& g) {
   if (g.pattern != "random") throw std::invalid_argument("unknown generator pattern '" + g.pattern + "'");
   // Random sequential addition with a hash grid for overlap tests.
   std::mt19937_64 rng(g.seed);
-  std::uniform_real_distribution<double> ux(b[0] + R, b[1] - R), uy(b[2] + R, b[3] - R), uz(b[4] + R, b[5] - R);
+  std::uniform_real_distribution<double> ux(b[0] + R, b[1] - R), uy(b[2] + R, b[3] - R),
+      uz(b[4] + R, b[5] - R);
   const double cell = 2 * R;
   auto key = [&](const Vec3& p, int dx, int dy, int dz) {
     const std::int64_t i = static_cast<std::int64_t>(std::floor((p[0] - b[0]) / cell)) + dx;
@@ -53,7 +55,10 @@ std::int64_t generate_particles(Simulation& sim, const GeneratorSpec& g) {
         for (int dz = -1; dz <= 1 && ok; ++dz) {
           auto range = grid.equal_range(key(p, dx, dy, dz));
           for (auto it = range.first; it != range.second; ++it)
-            if ((it->second - p).squaredNorm() < 4 * R * R) { ok = false; break; }
+            if ((it->second - p).squaredNorm() < 4 * R * R) {
+              ok = false;
+              break;
+            }
         }
     if (!ok) continue;
     grid.emplace(key(p, 0, 0, 0), p);

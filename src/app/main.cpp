@@ -18,11 +18,14 @@ int main(int argc, char** argv) {
 
   sid::RunOptions ro;
   CLI::App* run = app.add_subcommand("run", "run a simulation described by a TOML file");
-  run->add_option("config", ro.config, "configuration file (see `sid schema`)")->required()->check(CLI::ExistingFile);
+  run->add_option("config", ro.config, "configuration file (see `sid schema`)")
+      ->required()
+      ->check(CLI::ExistingFile);
   run->add_option("-o,--output", ro.output_dir, "run directory (default: ./<config name>)");
   run->add_flag("-q,--quiet", ro.quiet, "no progress lines");
 
-  CLI::App* schema = app.add_subcommand("schema", "print every configuration key with unit, default and meaning");
+  CLI::App* schema =
+      app.add_subcommand("schema", "print every configuration key with unit, default and meaning");
 
   sid::PredictOptions po;
   CLI::App* predict = sid::add_predict_subcommand(app, po);
@@ -41,7 +44,8 @@ int main(int argc, char** argv) {
     rc = sid::predict_command(po);
   } else if (*run) {
     if (ranks > 1) {
-      std::cerr << "sid: error: this build runs on one rank; the slab decomposition across ranks is not in yet\n";
+      std::cerr
+          << "sid: error: this build runs on one rank; the slab decomposition across ranks is not in yet\n";
       rc = 2;
     } else {
       rc = sid::run_command(ro);

@@ -49,8 +49,8 @@ int run_command(const RunOptions& opt) {
     std::cerr << "sid: error: " << e.what() << "\n";
     return 2;
   }
-  const fs::path out = opt.output_dir.empty() ? fs::path(fs::path(opt.config).stem().string())
-                                              : fs::path(opt.output_dir);
+  const fs::path out =
+      opt.output_dir.empty() ? fs::path(fs::path(opt.config).stem().string()) : fs::path(opt.output_dir);
   try {
     fs::create_directories(out);
     // Particles: data file or generator.
@@ -87,8 +87,9 @@ int run_command(const RunOptions& opt) {
     } else {
       const std::int64_t placed = generate_particles(sim, *cfg.generate);
       if (placed < cfg.generate->count)
-        throw ConfigError(cfg.path + ": [generate] count: could place only " + std::to_string(placed) + " of " +
-                          std::to_string(cfg.generate->count) + " non-overlapping particles in the region");
+        throw ConfigError(cfg.path + ": [generate] count: could place only " + std::to_string(placed) +
+                          " of " + std::to_string(cfg.generate->count) +
+                          " non-overlapping particles in the region");
     }
     ParticleStore& s = sim.store();
     for (const SetOp& op : cfg.sets)
@@ -120,8 +121,8 @@ int run_command(const RunOptions& opt) {
     auto write_thermo = [&] {
       const EnergyReport e = energy_report(sim);
       const auto& c = sim.counters();
-      thermo << c.step << "," << c.time << "," << e.kinetic_translational << "," << e.kinetic_rotational << ","
-             << e.elastic << "," << c.last.contacts << "," << e.max_overlap_ratio << "," << c.rebuilds
+      thermo << c.step << "," << c.time << "," << e.kinetic_translational << "," << e.kinetic_rotational
+             << "," << e.elastic << "," << c.last.contacts << "," << e.max_overlap_ratio << "," << c.rebuilds
              << "\n";
     };
     write_thermo();

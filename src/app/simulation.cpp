@@ -10,7 +10,8 @@ namespace sid {
 Simulation::Simulation(SimulationSettings settings, MaterialTable materials)
     : settings_(std::move(settings)), materials_(std::move(materials)) {
   for (const auto& name : settings_.walls) {
-    if (name.size() != 3 || name[0] < 'x' || name[0] > 'z' || (name.substr(1) != "lo" && name.substr(1) != "hi"))
+    if (name.size() != 3 || name[0] < 'x' || name[0] > 'z' ||
+        (name.substr(1) != "lo" && name.substr(1) != "hi"))
       throw std::invalid_argument("unknown wall '" + name + "' (use xlo, xhi, ylo, yhi, zlo, zhi)");
     if (settings_.domain.periodic[name[0] - 'x'])
       throw std::invalid_argument("wall '" + name + "' on a periodic axis");
@@ -93,8 +94,10 @@ void Simulation::rebuild() {
     for (int a = 0; a < 3; ++a) {
       if (!d.periodic[a]) continue;
       double& p = store_.x[i][a];
-      if (p < d.lo[a]) p += d.length(a);
-      else if (p >= d.hi[a]) p -= d.length(a);
+      if (p < d.lo[a])
+        p += d.length(a);
+      else if (p >= d.hi[a])
+        p -= d.length(a);
     }
   check_lost();
   // Grid over the box plus one interaction range on every side; the top follows the highest particle.
@@ -161,8 +164,10 @@ void Simulation::step() {
     if ((count_movers || !store_.mover(i)) && d2 > drift2) drift2 = d2;
   }
   max_drift2_ = drift2;
-  if (needs_rebuild()) rebuild();
-  else images_.update(store_);
+  if (needs_rebuild())
+    rebuild();
+  else
+    images_.update(store_);
   compute_forces(true);
   const std::size_t m = store_.n_owned();
   for (std::size_t i = 0; i < m; ++i) {

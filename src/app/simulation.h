@@ -28,10 +28,10 @@ struct SimulationSettings {
   double skin = 6.25e-4;
   LostPolicy lost = LostPolicy::kError;
   bool open_top = true;  // the box top is a free surface: particles may rise above hi.z
-  // LIGGGHTS-compatible rebuild schedule: kinematic movers count in the skin/2 criterion (they force a rebuild
-  // every skin/(2 v0 dt) steps). Off by default; only for bit-level comparisons with LIGGGHTS.
+  // LIGGGHTS-compatible rebuild schedule: kinematic movers count in the skin/2 criterion (they force a
+  // rebuild every skin/(2 v0 dt) steps). Off by default; only for bit-level comparisons with LIGGGHTS.
   bool movers_trigger_rebuild = false;
-  double viscous = 0;    // LIGGGHTS fix viscous gamma (N s/m): F -= gamma v on free particles; settling only
+  double viscous = 0;  // LIGGGHTS fix viscous gamma (N s/m): F -= gamma v on free particles; settling only
 };
 
 // Raised when a particle leaves the domain under LostPolicy::kError.

@@ -1,6 +1,7 @@
 #pragma once
 // The simulation box: [lo, hi] per axis, each axis periodic or bounded. x is the channel length, y the
-// (periodic) width, z up. A bounded axis may be closed by walls (physics/walls.h); the box itself exerts no force.
+// (periodic) width, z up. A bounded axis may be closed by walls (physics/walls.h); the box itself exerts no
+// force.
 #include <array>
 
 #include "core/vec3.h"

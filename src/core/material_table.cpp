@@ -3,7 +3,10 @@
 namespace sid {
 
 MaterialTable::MaterialTable(const std::vector<Species>& species, const InteractionParams& ip)
-    : n_(static_cast<int>(species.size())), species_(species), ip_(ip), table_(species.size() * species.size()) {
+    : n_(static_cast<int>(species.size())),
+      species_(species),
+      ip_(ip),
+      table_(species.size() * species.size()) {
   const double damping = -2.0 * std::sqrt(5.0 / 6.0) * restitution_beta(ip.restitution);
   for (int a = 0; a < n_; ++a)
     for (int b = 0; b < n_; ++b) {

@@ -8,14 +8,14 @@
 namespace sid {
 
 struct PairConstants {
-  double E_eff = 0;         // E* = [(1-nu_a^2)/E_a + (1-nu_b^2)/E_b]^-1
-  double G_eff = 0;         // G* = [2(2-nu_a)(1+nu_a)/E_a + 2(2-nu_b)(1+nu_b)/E_b]^-1
-  double damping_factor = 0;// -2 sqrt(5/6) beta >= 0, so gamma = damping_factor * sqrt(S m*)
+  double E_eff = 0;                // E* = [(1-nu_a^2)/E_a + (1-nu_b^2)/E_b]^-1
+  double G_eff = 0;                // G* = [2(2-nu_a)(1+nu_a)/E_a + 2(2-nu_b)(1+nu_b)/E_b]^-1
+  double damping_factor = 0;       // -2 sqrt(5/6) beta >= 0, so gamma = damping_factor * sqrt(S m*)
   double shear_damping_ratio = 0;  // gamma_t / gamma_n = sqrt(S_t / S_n) = sqrt(4 G* / E*)
-  double friction = 0;      // mu
-  double rolling_friction = 0;  // mu_r
-  double rolling_damping = 0;   // eta_r
-  double cohesion = 0;          // k_c
+  double friction = 0;             // mu
+  double rolling_friction = 0;     // mu_r
+  double rolling_damping = 0;      // eta_r
+  double cohesion = 0;             // k_c
 };
 
 // beta = ln e / sqrt(ln^2 e + pi^2); e = 1 gives 0.

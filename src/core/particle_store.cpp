@@ -12,18 +12,35 @@ void ParticleStore::set_wall_count(int n) {
 }
 
 void ParticleStore::reserve(std::size_t n) {
-  id.reserve(n); species.reserve(n); flags.reserve(n); radius.reserve(n); mass.reserve(n);
-  x.reserve(n); v.reserve(n); w.reserve(n); f.reserve(n); t.reserve(n); x_at_build.reserve(n);
-  image_of.reserve(n); img.reserve(n);
+  id.reserve(n);
+  species.reserve(n);
+  flags.reserve(n);
+  radius.reserve(n);
+  mass.reserve(n);
+  x.reserve(n);
+  v.reserve(n);
+  w.reserve(n);
+  f.reserve(n);
+  t.reserve(n);
+  x_at_build.reserve(n);
+  image_of.reserve(n);
+  img.reserve(n);
 }
 
 std::size_t ParticleStore::add_owned(std::int64_t gid, int sp, double rad, double m, const Vec3& pos,
                                      const Vec3& vel, const Vec3& omega, std::uint8_t flag) {
   if (size() != n_owned_) throw std::logic_error("add_owned with ghosts present");
-  id.push_back(gid); species.push_back(sp); flags.push_back(flag);
-  radius.push_back(rad); mass.push_back(m);
-  x.push_back(pos); v.push_back(vel); w.push_back(omega);
-  f.push_back(Vec3::Zero()); t.push_back(Vec3::Zero()); x_at_build.push_back(pos);
+  id.push_back(gid);
+  species.push_back(sp);
+  flags.push_back(flag);
+  radius.push_back(rad);
+  mass.push_back(m);
+  x.push_back(pos);
+  v.push_back(vel);
+  w.push_back(omega);
+  f.push_back(Vec3::Zero());
+  t.push_back(Vec3::Zero());
+  x_at_build.push_back(pos);
   image_of.push_back(-1);
   img.push_back(ImageCode{});
   wall_history.resize(wall_history.size() + n_walls);
@@ -32,20 +49,37 @@ std::size_t ParticleStore::add_owned(std::int64_t gid, int sp, double rad, doubl
 }
 
 std::size_t ParticleStore::add_ghost(std::size_t src, const ImageCode& image) {
-  id.push_back(id[src]); species.push_back(species[src]); flags.push_back(flags[src]);
-  radius.push_back(radius[src]); mass.push_back(mass[src]);
-  x.push_back(x[src]); v.push_back(v[src]); w.push_back(w[src]);
+  id.push_back(id[src]);
+  species.push_back(species[src]);
+  flags.push_back(flags[src]);
+  radius.push_back(radius[src]);
+  mass.push_back(mass[src]);
+  x.push_back(x[src]);
+  v.push_back(v[src]);
+  w.push_back(w[src]);
   img.push_back(image);
-  f.push_back(Vec3::Zero()); t.push_back(Vec3::Zero()); x_at_build.push_back(x.back());
+  f.push_back(Vec3::Zero());
+  t.push_back(Vec3::Zero());
+  x_at_build.push_back(x.back());
   image_of.push_back(static_cast<std::int32_t>(src));
   return size() - 1;
 }
 
 void ParticleStore::clear_ghosts() {
   const std::size_t n = n_owned_;
-  id.resize(n); species.resize(n); flags.resize(n); radius.resize(n); mass.resize(n);
-  x.resize(n); v.resize(n); w.resize(n); f.resize(n); t.resize(n); x_at_build.resize(n);
-  image_of.resize(n); img.resize(n);
+  id.resize(n);
+  species.resize(n);
+  flags.resize(n);
+  radius.resize(n);
+  mass.resize(n);
+  x.resize(n);
+  v.resize(n);
+  w.resize(n);
+  f.resize(n);
+  t.resize(n);
+  x_at_build.resize(n);
+  image_of.resize(n);
+  img.resize(n);
 }
 
 template <class T>
@@ -57,10 +91,18 @@ static void apply_perm(std::vector<T>& a, const std::vector<std::size_t>& perm) 
 
 void ParticleStore::permute_owned(const std::vector<std::size_t>& perm) {
   if (size() != n_owned_ || perm.size() != n_owned_) throw std::logic_error("permute_owned: bad state");
-  apply_perm(id, perm); apply_perm(species, perm); apply_perm(flags, perm);
-  apply_perm(radius, perm); apply_perm(mass, perm);
-  apply_perm(x, perm); apply_perm(v, perm); apply_perm(w, perm);
-  apply_perm(f, perm); apply_perm(t, perm); apply_perm(x_at_build, perm); apply_perm(wall_touch, perm);
+  apply_perm(id, perm);
+  apply_perm(species, perm);
+  apply_perm(flags, perm);
+  apply_perm(radius, perm);
+  apply_perm(mass, perm);
+  apply_perm(x, perm);
+  apply_perm(v, perm);
+  apply_perm(w, perm);
+  apply_perm(f, perm);
+  apply_perm(t, perm);
+  apply_perm(x_at_build, perm);
+  apply_perm(wall_touch, perm);
   if (n_walls > 0) {
     std::vector<ContactHistory> wh(wall_history.size());
     for (std::size_t k = 0; k < perm.size(); ++k)
@@ -76,7 +118,10 @@ void ParticleStore::remove_owned(const std::vector<std::size_t>& sorted_indices)
   keep.reserve(n_owned_);
   std::size_t r = 0;
   for (std::size_t i = 0; i < n_owned_; ++i) {
-    if (r < sorted_indices.size() && sorted_indices[r] == i) { ++r; continue; }
+    if (r < sorted_indices.size() && sorted_indices[r] == i) {
+      ++r;
+      continue;
+    }
     keep.push_back(i);
   }
   const std::size_t n_old = n_owned_;
@@ -87,8 +132,19 @@ void ParticleStore::remove_owned(const std::vector<std::size_t>& sorted_indices)
     for (std::size_t k = 0; k < keep.size(); ++k) b[k] = a[keep[k]];
     a.swap(b);
   };
-  shrink(id); shrink(species); shrink(flags); shrink(radius); shrink(mass);
-  shrink(x); shrink(v); shrink(w); shrink(f); shrink(t); shrink(x_at_build); shrink(image_of); shrink(img);
+  shrink(id);
+  shrink(species);
+  shrink(flags);
+  shrink(radius);
+  shrink(mass);
+  shrink(x);
+  shrink(v);
+  shrink(w);
+  shrink(f);
+  shrink(t);
+  shrink(x_at_build);
+  shrink(image_of);
+  shrink(img);
   shrink(wall_touch);
   if (n_walls > 0) {
     std::vector<ContactHistory> wh(keep.size() * n_walls);

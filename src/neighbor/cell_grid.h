@@ -21,7 +21,8 @@ struct CellGrid {
     CellGrid g;
     g.origin = lo;
     g.cell = min_cell;
-    for (int a = 0; a < 3; ++a) g.dims[a] = std::max(1, static_cast<int>(std::ceil((hi[a] - lo[a]) / min_cell)));
+    for (int a = 0; a < 3; ++a)
+      g.dims[a] = std::max(1, static_cast<int>(std::ceil((hi[a] - lo[a]) / min_cell)));
     return g;
   }
   std::array<int, 3> coords(const Vec3& p) const {

@@ -22,7 +22,8 @@ void NeighborList::save_histories(const ParticleStore& s) {
   for (std::size_t r = 0; r + 1 < row_start.size(); ++r) {
     const std::int32_t a = row_particle[r];
     for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k)
-      if (touched_pass[k] == pass && !history[k].empty()) saved_.emplace_back(key_of(s, a, partner_index(k)), history[k]);
+      if (slot[k] != kNoSlot && touched_pass[slot[k]] == pass && !histories[slot[k]].empty())
+        saved_.emplace_back(key_of(s, a, partner_index(k)), histories[slot[k]]);
   }
   std::sort(saved_.begin(), saved_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
 }
@@ -48,13 +49,10 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   cell_start.assign(nc + 1, 0);
   for (std::int32_t i : binned) ++cell_start[cell[i] + 1];
   for (std::int64_t c = 0; c < nc; ++c) cell_start[c + 1] += cell_start[c];
-  std::vector<std::int32_t> rank(n, -1);
-  for (std::size_t r = 0; r < binned.size(); ++r) rank[binned[r]] = static_cast<std::int32_t>(r);
 
   row_particle.assign(binned.begin(), binned.end());
   row_start.assign(binned.size() + 1, 0);
   partner.clear();
-  history.clear();
   const std::size_t n_owned = s.n_owned();
   for (std::size_t r = 0; r < binned.size(); ++r) {
     const std::int32_t a = binned[r];
@@ -88,8 +86,9 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
     row_start[r + 1] = static_cast<std::int32_t>(partner.size());
   }
   // Carry histories over.
-  history.assign(partner.size(), ContactHistory{});
-  touched_pass.assign(partner.size(), 0);
+  slot.assign(partner.size(), kNoSlot);
+  histories.clear();
+  touched_pass.clear();
   if (!saved_.empty()) {
     for (std::size_t r = 0; r < binned.size(); ++r) {
       const std::int32_t a = row_particle[r];
@@ -97,7 +96,10 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
         const PairKey key = key_of(s, a, partner_index(k));
         auto it = std::lower_bound(saved_.begin(), saved_.end(), key,
                                    [](const auto& e, const PairKey& x) { return e.first < x; });
-        if (it != saved_.end() && it->first == key) history[k] = it->second;
+        if (it != saved_.end() && it->first == key) {
+          slot[k] = new_slot(it->second);
+          touched_pass[slot[k]] = pass;
+        }
       }
     }
     saved_.clear();

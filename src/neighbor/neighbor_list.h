@@ -32,13 +32,24 @@ class NeighborList {
   // force loop orients the canonical contact without loading ids.
   std::vector<std::uint32_t> partner;
   static constexpr std::uint32_t kLowerId = 0x80000000u;
-  std::int32_t partner_index(std::size_t k) const { return static_cast<std::int32_t>(partner[k] & ~kLowerId); }
-  std::vector<ContactHistory> history;     // per entry, oriented from the lower to the higher global id
-  // Per entry: number of the last force pass in which the pair touched (pass counter below), so no per-step
-  // clearing is needed. A separated pair keeps its history while it stays in the list (LIGGGHTS 3.8), but
-  // only pairs touching at the last pass carry it across a rebuild.
+  std::int32_t partner_index(std::size_t k) const {
+    return static_cast<std::int32_t>(partner[k] & ~kLowerId);
+  }
+  // Contact history lives in compact slots: only pairs that have touched since the last build own one, so
+  // the per-entry cost is 8 bytes instead of 56 (the 100k-particle bed no longer spills out of L3).
+  static constexpr std::uint32_t kNoSlot = 0xffffffffu;
+  std::vector<std::uint32_t> slot;         // per entry: index into histories, or kNoSlot
+  std::vector<ContactHistory> histories;   // oriented from the lower to the higher global id
+  // Per slot: number of the last force pass in which the pair touched, so no per-step clearing is needed.
+  // A separated pair keeps its history while it stays in the list (LIGGGHTS 3.8), but only pairs touching
+  // at the last pass carry it across a rebuild.
   std::vector<std::uint32_t> touched_pass;
   std::uint32_t pass = 1;  // incremented by every force pass
+  std::uint32_t new_slot(const ContactHistory& h) {
+    histories.push_back(h);
+    touched_pass.push_back(0);
+    return static_cast<std::uint32_t>(histories.size() - 1);
+  }
 
   // Binning of the last build (also used to find movers' partners).
   CellGrid grid;

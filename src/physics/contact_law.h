@@ -39,7 +39,9 @@ struct ContactOutput {
 };
 
 // ---- small closed-form pieces (unit-tested against PHYSICS.md V1) ----
-inline double hertz_stiffness(double E_eff, double R_eff) { return 4.0 / 3.0 * E_eff * std::sqrt(R_eff); }
+inline double hertz_stiffness(double E_eff, double R_eff) {
+  return 4.0 / 3.0 * E_eff * std::sqrt(R_eff);
+}
 inline double hertz_normal_force(double E_eff, double R_eff, double delta) {
   return hertz_stiffness(E_eff, R_eff) * delta * std::sqrt(delta);
 }
@@ -48,8 +50,12 @@ inline double sjkr_area_pair(double r, double Ri, double Rj) {
   return -M_PI / 4.0 * ((r - Ri - Rj) * (r + Ri - Rj) * (r - Ri + Rj) * (r + Ri + Rj)) / (r * r);
 }
 // Circle where a sphere of radius R at overlap delta cuts a plane: pi (2 R delta - delta^2).
-inline double sjkr_area_wall(double R, double delta) { return M_PI * (2.0 * R * delta - delta * delta); }
-inline double rolling_stiffness(double kn, double mu_r, double R_r) { return 2.25 * kn * mu_r * mu_r * R_r * R_r; }
+inline double sjkr_area_wall(double R, double delta) {
+  return M_PI * (2.0 * R * delta - delta * delta);
+}
+inline double rolling_stiffness(double kn, double mu_r, double R_r) {
+  return 2.25 * kn * mu_r * mu_r * R_r * R_r;
+}
 // m* with LIGGGHTS' frozen rule: a frozen partner has infinite mass (j tested last).
 inline double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j) {
   double m = mi * mj / (mi + mj);
@@ -61,7 +67,9 @@ inline double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)
 namespace detail {
 // Scalar 3-vector helpers: the kernels run once per contact per step, and plain scalar code compiles to
 // about half the instructions of Eigen's 2+1-lane packets for 3-vectors.
-SID_HOT_INLINE double dot3(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+SID_HOT_INLINE double dot3(const double* a, const double* b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 SID_HOT_INLINE void cross3(const double* a, const double* b, double* c) {
   c[0] = a[1] * b[2] - a[2] * b[1];
   c[1] = a[2] * b[0] - a[0] * b[2];
@@ -70,10 +78,10 @@ SID_HOT_INLINE void cross3(const double* a, const double* b, double* c) {
 
 // Tangential history (2.4) and EPSD rolling (2.5) shared by pair and wall contacts.
 // Computes Ft (force on i) and M (rolling torque: i gets -M, j gets +M); updates the history xi, Mh.
-SID_HOT_INLINE void tangential_rolling(const double* n, double Fn, double kt, double gt, double kn, double R_eff,
-                                       double I_r, const double* vtr, double* dw, bool torsion,
-                                       const PairConstants& pc, double dt, bool update, double* xi, double* Mh,
-                                       double* Ft, double* M) {
+SID_HOT_INLINE void tangential_rolling(const double* n, double Fn, double kt, double gt, double kn,
+                                       double R_eff, double I_r, const double* vtr, double* dw, bool torsion,
+                                       const PairConstants& pc, double dt, bool update, double* xi,
+                                       double* Mh, double* Ft, double* M) {
   const double absFn = std::fabs(Fn);
   // xi += v_tr dt, then projected onto the tangent plane (never rescaled, as LIGGGHTS does).
   // LIGGGHTS' setup force pass (update = false) leaves xi untouched.
@@ -152,7 +160,8 @@ SID_HOT_INLINE bool pair_contact_state(const Vec3& xi, const Vec3& vi, const Vec
   const double wsum[3] = {ci * wi[0] + cj * wj[0], ci * wi[1] + cj * wj[1], ci * wi[2] + cj * wj[2]};
   double nxw[3];
   detail::cross3(n, wsum, nxw);
-  const double vtr[3] = {vrel[0] - vn * n[0] + nxw[0], vrel[1] - vn * n[1] + nxw[1], vrel[2] - vn * n[2] + nxw[2]};
+  const double vtr[3] = {vrel[0] - vn * n[0] + nxw[0], vrel[1] - vn * n[1] + nxw[1],
+                         vrel[2] - vn * n[2] + nxw[2]};
 
   const double sq = std::sqrt(R_eff * delta);
   const double Sn = 2.0 * pc.E_eff * sq, St = 8.0 * pc.G_eff * sq;
@@ -161,9 +170,10 @@ SID_HOT_INLINE bool pair_contact_state(const Vec3& xi, const Vec3& vi, const Vec
   const double gt = gn * pc.shear_damping_ratio;  // sqrt(St m*) = sqrt(Sn m*) sqrt(4 G*/E*)
   const double Fn = kn * delta - gn * vn;  // unclamped: may be attractive at the end of a damped contact
   // SJKR lens area -(pi/4)(r-Ri-Rj)(r+Ri-Rj)(r-Ri+Rj)(r+Ri+Rj)/r^2, with 1/r^2 from rinv.
-  const double Fcoh = pc.cohesion != 0.0 ? pc.cohesion * (M_PI / 4.0) * ((r - Rs) * (r + Ri - Rj) * (r - Ri + Rj) *
-                                                                           (r + Rs)) * (rinv * rinv)
-                                         : 0.0;
+  const double Fcoh =
+      pc.cohesion != 0.0
+          ? pc.cohesion * (M_PI / 4.0) * ((r - Rs) * (r + Ri - Rj) * (r - Ri + Rj) * (r + Rs)) * (rinv * rinv)
+          : 0.0;
 
   double dw[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
   double Ft[3], M[3];
@@ -185,16 +195,17 @@ SID_HOT_INLINE bool pair_contact_state(const Vec3& xi, const Vec3& vi, const Vec
 // Particle-particle contact of two bodies (same law as pair_contact_state).
 inline bool pair_contact(const ContactBody& bi, const ContactBody& bj, const PairConstants& pc, bool torsion,
                          double dt, ContactHistory& h, ContactOutput& out, bool update = true) {
-  return pair_contact_state(bi.x, bi.v, bi.w, bi.radius, bi.mass, bi.frozen, bj.x, bj.v, bj.w, bj.radius, bj.mass,
-                            bj.frozen, pc, torsion, dt, h, out, update);
+  return pair_contact_state(bi.x, bi.v, bi.w, bi.radius, bi.mass, bi.frozen, bj.x, bj.v, bj.w, bj.radius,
+                            bj.mass, bj.frozen, pc, torsion, dt, h, out, update);
 }
 
 // A plane wall of material pc (grain-wall constants), normal `nw` pointing into the domain, through point p.
 // Twisting is never resisted at walls (the authors' walls omit torsionTorque). Clears h when not touching
 // (LIGGGHTS' wall model does).
 SID_HOT_INLINE bool wall_contact_state(const Vec3& x, const Vec3& v, const Vec3& w, double R, double m,
-                                       const Vec3& p, const Vec3& nw, const Vec3& v_wall, const PairConstants& pc,
-                                       double dt, ContactHistory& h, ContactOutput& out, bool update = true) {
+                                       const Vec3& p, const Vec3& nw, const Vec3& v_wall,
+                                       const PairConstants& pc, double dt, ContactHistory& h,
+                                       ContactOutput& out, bool update = true) {
   const double dist = (x[0] - p[0]) * nw[0] + (x[1] - p[1]) * nw[1] + (x[2] - p[2]) * nw[2];
   if (dist >= R) {
     h.clear();
@@ -209,7 +220,8 @@ SID_HOT_INLINE bool wall_contact_state(const Vec3& x, const Vec3& v, const Vec3&
   const double cw[3] = {ci * w[0], ci * w[1], ci * w[2]};
   double nxw[3];
   detail::cross3(n, cw, nxw);
-  const double vtr[3] = {vrel[0] - vn * n[0] + nxw[0], vrel[1] - vn * n[1] + nxw[1], vrel[2] - vn * n[2] + nxw[2]};
+  const double vtr[3] = {vrel[0] - vn * n[0] + nxw[0], vrel[1] - vn * n[1] + nxw[1],
+                         vrel[2] - vn * n[2] + nxw[2]};
   const double sq = std::sqrt(R_eff * delta);
   const double Sn = 2.0 * pc.E_eff * sq, St = 8.0 * pc.G_eff * sq;
   const double kn = 4.0 / 3.0 * pc.E_eff * sq;

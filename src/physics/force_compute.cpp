@@ -20,8 +20,8 @@ SID_HOT_INLINE bool canonical_contact(const ParticleStore& s, std::size_t i, std
     // LIGGGHTS 3.8 keeps a pair's history after separation while the pair stays in the neighbor list
     // (surfacesClose only runs inside contactDistanceMultiplier * radsum, which is 1): a re-forming contact
     // resumes its old spring. Verified against liggghts 3.8.0 (docs/liggghts-semantics.md).
-    return pair_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], s.frozen(i), s.x[j], s.v[j], s.w[j],
-                              s.radius[j], s.mass[j], s.frozen(j), pc, torsion, dt, h, out, update);
+    return pair_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], s.frozen(i), s.x[j], s.v[j],
+                              s.w[j], s.radius[j], s.mass[j], s.frozen(j), pc, torsion, dt, h, out, update);
   }
   Vec3 xj = s.x[j];
   for (int a = 0; a < 3; ++a) {
@@ -39,8 +39,8 @@ void zero_forces(ParticleStore& s) {
   std::fill(s.t.begin(), s.t.end(), Vec3::Zero());
 }
 
-void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
-                         bool update, ForcePassStats& st) {
+void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
+                         double dt, bool update, ForcePassStats& st) {
   // Pass 1 (branch-free): compress the entries that may touch. About 2/3 of the Verlet entries are apart;
   // testing them inside the kernel loop costs a mispredicted branch each.
   const std::size_t rows = nl.row_particle.size();
@@ -75,9 +75,12 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
     const bool swap = e & NeighborList::kLowerId;
     const std::size_t i = swap ? b : a, j = swap ? a : b;
-    const bool touch = canonical_contact(s, i, j, d, mt, dt, update, nl.history[k], out);
+    std::uint32_t sl = nl.slot[k];
+    ContactHistory fresh;
+    const bool touch = canonical_contact(s, i, j, d, mt, dt, update, sl != NeighborList::kNoSlot ? nl.histories[sl] : fresh, out);
     if (touch) {
-      nl.touched_pass[k] = pass;
+      if (sl == NeighborList::kNoSlot) nl.slot[k] = sl = nl.new_slot(fresh);
+      nl.touched_pass[sl] = pass;
       s.f[i] += out.force_i;
       s.f[j] -= out.force_i;
       s.t[i] += out.torque_i;
@@ -96,8 +99,8 @@ void MoverContacts::index(const ParticleStore& s) {
   });
 }
 
-void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Domain& d, const MaterialTable& mt,
-                            double dt, bool update, ForcePassStats& st) {
+void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Domain& d,
+                            const MaterialTable& mt, double dt, bool update, ForcePassStats& st) {
   const CellGrid& g = nl.grid;
   ContactOutput out;
   for (std::int32_t m : movers_) {
@@ -131,7 +134,8 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
               // Pair histories outlive separation (see canonical_contact); movers have no list, so a
               // mover's history is dropped once the pair is farther apart than the list cutoff.
               const double cut = s.radius[i] + s.radius[j] + nl.skin;
-              if ((image_position(s, i, d) - image_position(s, j, d)).squaredNorm() > cut * cut) history_.erase(it);
+              if ((image_position(s, i, d) - image_position(s, j, d)).squaredNorm() > cut * cut)
+                history_.erase(it);
             }
           }
         }
@@ -166,8 +170,9 @@ void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, 
         continue;
       }
       s.wall_touch[i] |= bit;
-      if (wall_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], wall.point, wall.normal, Vec3::Zero(),
-                             mt.pair(s.species[i], wall.species), dt, s.wall_history[i * nw + q], out, update)) {
+      if (wall_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], wall.point, wall.normal,
+                             Vec3::Zero(), mt.pair(s.species[i], wall.species), dt,
+                             s.wall_history[i * nw + q], out, update)) {
         s.f[i] += out.force_i;
         s.t[i] += out.torque_i;
         ++st.contacts;

@@ -33,8 +33,8 @@ class MoverContacts {
 };
 
 void zero_forces(ParticleStore& s);
-void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
-                         bool update, ForcePassStats& st);
+void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
+                         double dt, bool update, ForcePassStats& st);
 // Particles that may touch each wall before the next rebuild (centre within R + skin of the plane).
 using WallCandidates = std::vector<std::vector<std::int32_t>>;
 WallCandidates wall_candidates(const ParticleStore& s, const std::vector<PlaneWall>& walls, double skin);

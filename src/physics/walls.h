@@ -9,10 +9,10 @@
 namespace sid {
 
 struct PlaneWall {
-  std::string name;      // e.g. "xlo"
-  Vec3 point;            // a point on the plane
-  Vec3 normal;           // unit normal pointing into the domain
-  int species = 0;       // wall material = this species (LIGGGHTS `type 1`)
+  std::string name;  // e.g. "xlo"
+  Vec3 point;        // a point on the plane
+  Vec3 normal;       // unit normal pointing into the domain
+  int species = 0;   // wall material = this species (LIGGGHTS `type 1`)
 };
 
 // Builds walls named xlo, xhi, ylo, yhi, zlo, zhi on the faces of the domain box.

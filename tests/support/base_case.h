@@ -7,8 +7,12 @@
 
 namespace sid::test {
 
-inline Species base_species() { return Species{"base", 1.25e-3, 2500.0, 5.0e6, 0.2}; }
-inline double base_mass() { return 4.0 / 3.0 * M_PI * std::pow(1.25e-3, 3) * 2500.0; }
+inline Species base_species() {
+  return Species{"base", 1.25e-3, 2500.0, 5.0e6, 0.2};
+}
+inline double base_mass() {
+  return 4.0 / 3.0 * M_PI * std::pow(1.25e-3, 3) * 2500.0;
+}
 
 // Interaction with everything off except what a test turns on.
 inline InteractionParams bare_interaction(double e = 1.0) {

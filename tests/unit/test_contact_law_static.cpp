@@ -42,8 +42,8 @@ TEST(ContactLawStatic, WallNormalForceWithCohesionMatchesV1) {
     ContactOutput out;
     ASSERT_TRUE(wall_contact(a, Vec3::Zero(), Vec3(0, 0, 1), Vec3::Zero(), pc, 1e-6, h, out));
     EXPECT_NEAR(out.force_i.z(), expected, 1e-7 * expected);
-    const double closed = hertz_stiffness(pc.E_eff, R) * std::pow(delta, 1.5) -
-                          1000.0 * M_PI * (2 * R * delta - delta * delta);
+    const double closed =
+        hertz_stiffness(pc.E_eff, R) * std::pow(delta, 1.5) - 1000.0 * M_PI * (2 * R * delta - delta * delta);
     EXPECT_NEAR(out.force_i.z(), closed, 1e-12 * closed);
   }
 }
