@@ -21,6 +21,7 @@ foreach(src ${SID_PHYSICS_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE sid_test_support)
+  target_compile_definitions(${name} PRIVATE SID_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(${name} PROPERTIES LABELS physics DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endforeach()
 

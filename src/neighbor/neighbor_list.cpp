@@ -32,59 +32,85 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   grid = g;
   this->skin = skin;
   const std::size_t n = s.size();
-  // Bin every non-mover particle at its image position.
-  std::vector<Vec3> pos(n);
+  const std::int64_t nc = g.count();
+  // Bin every non-mover particle at its image position: counting sort by cell, then by id inside a cell.
   std::vector<std::int64_t> cell(n, -1);
-  binned.clear();
+  std::vector<Vec3> pos(n);
+  cell_start.assign(nc + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (s.mover(i)) continue;
     pos[i] = image_position(s, i, d);
     cell[i] = g.linear(g.coords(pos[i]));
-    binned.push_back(static_cast<std::int32_t>(i));
+    ++cell_start[cell[i] + 1];
   }
-  std::sort(binned.begin(), binned.end(), [&](std::int32_t a, std::int32_t b) {
-    return cell[a] != cell[b] ? cell[a] < cell[b] : (s.id[a] != s.id[b] ? s.id[a] < s.id[b] : a < b);
-  });
-  const std::int64_t nc = g.count();
-  cell_start.assign(nc + 1, 0);
-  for (std::int32_t i : binned) ++cell_start[cell[i] + 1];
   for (std::int64_t c = 0; c < nc; ++c) cell_start[c + 1] += cell_start[c];
+  binned.assign(cell_start[nc], 0);
+  {
+    std::vector<std::int32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      if (cell[i] >= 0) binned[fill[cell[i]]++] = static_cast<std::int32_t>(i);
+  }
+  for (std::int64_t c = 0; c < nc; ++c)  // cells hold a few particles: insertion sort by id
+    for (std::int32_t q = cell_start[c] + 1; q < cell_start[c + 1]; ++q)
+      for (std::int32_t p = q; p > cell_start[c] && s.id[binned[p]] < s.id[binned[p - 1]]; --p)
+        std::swap(binned[p], binned[p - 1]);
 
-  row_particle.assign(binned.begin(), binned.end());
-  row_start.assign(binned.size() + 1, 0);
-  partner.clear();
+  // Contiguous copies in binned order for the stencil scan.
+  const std::size_t nb = binned.size();
+  struct Binned {
+    Vec3 x;
+    double r;
+    std::int64_t id;
+    bool owned, frozen;
+  };
+  std::vector<Binned> bp(nb);
   const std::size_t n_owned = s.n_owned();
-  for (std::size_t r = 0; r < binned.size(); ++r) {
-    const std::int32_t a = binned[r];
-    const auto c = g.coords(pos[a]);
-    const bool a_owned = static_cast<std::size_t>(a) < n_owned;
-    const bool a_frozen = s.frozen(a);
-    // Stencil cells in ascending linear index; only partners ranked after a.
-    for (int dx = -1; dx <= 1; ++dx) {
-      const int cx = c[0] + dx;
-      if (cx < 0 || cx >= g.dims[0]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int cy = c[1] + dy;
-        if (cy < 0 || cy >= g.dims[1]) continue;
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int cz = c[2] + dz;
-          if (cz < 0 || cz >= g.dims[2]) continue;
-          const std::int64_t lc = g.linear({cx, cy, cz});
-          if (lc < cell[a]) continue;
-          for (std::int32_t q = cell_start[lc]; q < cell_start[lc + 1]; ++q) {
-            if (q <= static_cast<std::int32_t>(r)) continue;
-            const std::int32_t b = binned[q];
-            if (!a_owned && static_cast<std::size_t>(b) >= n_owned) continue;
-            if (a_frozen && s.frozen(b)) continue;
-            const double cut = s.radius[a] + s.radius[b] + skin;
-            if ((pos[a] - pos[b]).squaredNorm() >= cut * cut) continue;
-            partner.push_back(static_cast<std::uint32_t>(b) | (s.id[b] < s.id[a] ? kLowerId : 0u));
-          }
+  for (std::size_t q = 0; q < nb; ++q) {
+    const std::int32_t i = binned[q];
+    bp[q] = {pos[i], s.radius[i], s.id[i], static_cast<std::size_t>(i) < n_owned, s.frozen(i)};
+  }
+  // Half stencil in ascending linear index: own cell (later entries only), then 13 cells after it.
+  row_particle.assign(binned.begin(), binned.end());
+  row_start.assign(nb + 1, 0);
+  partner.clear();
+  partner.reserve(nb * 7);
+  const int D1 = g.dims[1], D2 = g.dims[2];
+  for (int cx = 0; cx < g.dims[0]; ++cx)
+    for (int cy = 0; cy < D1; ++cy)
+      for (int cz = 0; cz < D2; ++cz) {
+        const std::int64_t c0 = g.linear({cx, cy, cz});
+        std::int64_t ncell[14];
+        int m = 0;
+        for (int dz = 1; dz <= 1; ++dz)
+          if (cz + dz < D2) ncell[m++] = c0 + dz;
+        for (int dy = 1; dy <= 1; ++dy)
+          if (cy + dy < D1)
+            for (int dz = -1; dz <= 1; ++dz)
+              if (cz + dz >= 0 && cz + dz < D2) ncell[m++] = c0 + static_cast<std::int64_t>(dy) * D2 + dz;
+        if (cx + 1 < g.dims[0])
+          for (int dy = -1; dy <= 1; ++dy)
+            if (cy + dy >= 0 && cy + dy < D1)
+              for (int dz = -1; dz <= 1; ++dz)
+                if (cz + dz >= 0 && cz + dz < D2)
+                  ncell[m++] = c0 + static_cast<std::int64_t>(D1) * D2 + static_cast<std::int64_t>(dy) * D2 + dz;
+        std::sort(ncell, ncell + m);  // ascending key order of the partners
+        for (std::int32_t r = cell_start[c0]; r < cell_start[c0 + 1]; ++r) {
+          const Binned& A = bp[r];
+          auto scan = [&](std::int32_t q0, std::int32_t q1) {
+            for (std::int32_t q = q0; q < q1; ++q) {
+              const Binned& B = bp[q];
+              if (!A.owned && !B.owned) continue;
+              if (A.frozen && B.frozen) continue;
+              const double cut = A.r + B.r + skin;
+              if ((A.x - B.x).squaredNorm() >= cut * cut) continue;
+              partner.push_back(static_cast<std::uint32_t>(binned[q]) | (B.id < A.id ? kLowerId : 0u));
+            }
+          };
+          scan(r + 1, cell_start[c0 + 1]);
+          for (int k = 0; k < m; ++k) scan(cell_start[ncell[k]], cell_start[ncell[k] + 1]);
+          row_start[r + 1] = static_cast<std::int32_t>(partner.size());
         }
       }
-    }
-    row_start[r + 1] = static_cast<std::int32_t>(partner.size());
-  }
   // Carry histories over.
   slot.assign(partner.size(), kNoSlot);
   histories.clear();
@@ -93,7 +119,11 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
     for (std::size_t r = 0; r < binned.size(); ++r) {
       const std::int32_t a = row_particle[r];
       for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k) {
-        const PairKey key = key_of(s, a, partner_index(k));
+        // Saved pairs touched one step ago; farther than R_i + R_j + skin/2 they cannot be one of them.
+        const std::int32_t b = partner_index(k);
+        const double near = s.radius[a] + s.radius[b] + 0.5 * skin;
+        if ((pos[a] - pos[b]).squaredNorm() >= near * near) continue;
+        const PairKey key = key_of(s, a, b);
         auto it = std::lower_bound(saved_.begin(), saved_.end(), key,
                                    [](const auto& e, const PairKey& x) { return e.first < x; });
         if (it != saved_.end() && it->first == key) {
