@@ -56,7 +56,11 @@ int run_command(const RunOptions& opt) {
     // Particles: data file or generator.
     DataFile data;
     if (!cfg.initial.empty()) {
-      data = read_liggghts_data(cfg.initial);
+      try {
+        data = read_liggghts_data(cfg.initial);
+      } catch (const std::runtime_error& e) {
+        throw ConfigError(e.what());  // bad input: exit code 2 like a bad config
+      }
       if (data.atom_types > static_cast<int>(cfg.species.size()))
         throw ConfigError(cfg.path + ": the data file has " + std::to_string(data.atom_types) +
                           " atom types but only " + std::to_string(cfg.species.size()) +
