@@ -130,6 +130,42 @@ SID_HOT_INLINE void tangential_rolling(const double* n, double Fn, double kt, do
     }
   }
 }
+
+// Hertz normal model (2.2): secant stiffness, Mindlin tangential stiffness and damping, signed F_n.
+struct HertzNormal {
+  double kn, kt, gt, Fn;
+};
+SID_HOT_INLINE HertzNormal hertz_normal(const PairConstants& pc, double R_eff, double m_eff, double delta,
+                                        double vn) {
+  const double sq = std::sqrt(R_eff * delta);
+  const double Sn = 2.0 * pc.E_eff * sq;
+  const double kn = 4.0 / 3.0 * pc.E_eff * sq;
+  const double gn = pc.damping_factor * std::sqrt(Sn * m_eff);
+  // gamma_t = damping_factor sqrt(S_t m*) = gamma_n sqrt(4 G*/E*): one square root less.
+  const double gt = gn * pc.shear_damping_ratio;
+  // Unclamped: may be attractive at the end of a damped contact (LIGGGHTS limitForce off).
+  return {kn, 8.0 * pc.G_eff * sq, gt, kn * delta - gn * vn};
+}
+
+// Tangential and rolling models, then the force on i and the torques (j's torque only for pairs).
+SID_HOT_INLINE void assemble(const double* n, const HertzNormal& hn, double Fcoh, double delta, double R_eff,
+                             double I_r, double ci, double cj, const double* vtr, double* dw, bool torsion,
+                             const PairConstants& pc, double dt, bool update, ContactHistory& h,
+                             ContactOutput& out) {
+  double Ft[3], M[3];
+  tangential_rolling(n, hn.Fn, hn.kt, hn.gt, hn.kn, R_eff, I_r, vtr, dw, torsion, pc, dt, update, h.xi.data(),
+                     h.Mh.data(), Ft, M);
+  double nxFt[3];
+  cross3(n, Ft, nxFt);
+  const double fnc = hn.Fn + Fcoh;
+  for (int k = 0; k < 3; ++k) {
+    out.force_i[k] = fnc * n[k] + Ft[k];
+    out.torque_i[k] = -ci * nxFt[k] - M[k];
+    out.torque_j[k] = -cj * nxFt[k] + M[k];
+  }
+  out.normal_force = hn.Fn;
+  out.overlap = delta;
+}
 }  // namespace detail
 
 // Particle-particle contact on raw state (the force loops call this). n points from j to i. Returns false
@@ -163,32 +199,14 @@ SID_HOT_INLINE bool pair_contact_state(const Vec3& xi, const Vec3& vi, const Vec
   const double vtr[3] = {vrel[0] - vn * n[0] + nxw[0], vrel[1] - vn * n[1] + nxw[1],
                          vrel[2] - vn * n[2] + nxw[2]};
 
-  const double sq = std::sqrt(R_eff * delta);
-  const double Sn = 2.0 * pc.E_eff * sq, St = 8.0 * pc.G_eff * sq;
-  const double kn = 4.0 / 3.0 * pc.E_eff * sq;
-  const double gn = pc.damping_factor * std::sqrt(Sn * m_eff);
-  const double gt = gn * pc.shear_damping_ratio;  // sqrt(St m*) = sqrt(Sn m*) sqrt(4 G*/E*)
-  const double Fn = kn * delta - gn * vn;  // unclamped: may be attractive at the end of a damped contact
+  const detail::HertzNormal hn = detail::hertz_normal(pc, R_eff, m_eff, delta, vn);
   // SJKR lens area -(pi/4)(r-Ri-Rj)(r+Ri-Rj)(r-Ri+Rj)(r+Ri+Rj)/r^2, with 1/r^2 from rinv.
   const double Fcoh =
       pc.cohesion != 0.0
           ? pc.cohesion * (M_PI / 4.0) * ((r - Rs) * (r + Ri - Rj) * (r - Ri + Rj) * (r + Rs)) * (rinv * rinv)
           : 0.0;
-
   double dw[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
-  double Ft[3], M[3];
-  detail::tangential_rolling(n, Fn, St, gt, kn, R_eff, I_r, vtr, dw, torsion, pc, dt, update, h.xi.data(),
-                             h.Mh.data(), Ft, M);
-  double nxFt[3];
-  detail::cross3(n, Ft, nxFt);
-  const double fnc = Fn + Fcoh;
-  for (int k = 0; k < 3; ++k) {
-    out.force_i[k] = fnc * n[k] + Ft[k];
-    out.torque_i[k] = -ci * nxFt[k] - M[k];
-    out.torque_j[k] = -cj * nxFt[k] + M[k];
-  }
-  out.normal_force = Fn;
-  out.overlap = delta;
+  detail::assemble(n, hn, Fcoh, delta, R_eff, I_r, ci, cj, vtr, dw, torsion, pc, dt, update, h, out);
   return true;
 }
 
@@ -222,30 +240,14 @@ SID_HOT_INLINE bool wall_contact_state(const Vec3& x, const Vec3& v, const Vec3&
   detail::cross3(n, cw, nxw);
   const double vtr[3] = {vrel[0] - vn * n[0] + nxw[0], vrel[1] - vn * n[1] + nxw[1],
                          vrel[2] - vn * n[2] + nxw[2]};
-  const double sq = std::sqrt(R_eff * delta);
-  const double Sn = 2.0 * pc.E_eff * sq, St = 8.0 * pc.G_eff * sq;
-  const double kn = 4.0 / 3.0 * pc.E_eff * sq;
-  const double gn = pc.damping_factor * std::sqrt(Sn * m);
-  const double gt = pc.damping_factor * std::sqrt(St * m);
-  const double Fn = kn * delta - gn * vn;
+  const detail::HertzNormal hn = detail::hertz_normal(pc, R_eff, m, delta, vn);
   const double Fcoh = pc.cohesion != 0.0 ? -pc.cohesion * sjkr_area_wall(R, delta) : 0.0;
   const double I_r = 1.4 * m * R * R;
   // LIGGGHTS' surface model hands the rolling model w * c_i / (R - delta) for walls.
   const double lever = dist > 0.0 ? ci / dist : 1.0;  // guard: centre behind the plane
   double dw[3] = {lever * w[0], lever * w[1], lever * w[2]};
-  double Ft[3], M[3];
-  detail::tangential_rolling(n, Fn, St, gt, kn, R_eff, I_r, vtr, dw, false, pc, dt, update, h.xi.data(),
-                             h.Mh.data(), Ft, M);
-  double nxFt[3];
-  detail::cross3(n, Ft, nxFt);
-  const double fnc = Fn + Fcoh;
-  for (int k = 0; k < 3; ++k) {
-    out.force_i[k] = fnc * n[k] + Ft[k];
-    out.torque_i[k] = -ci * nxFt[k] - M[k];
-    out.torque_j[k] = 0.0;
-  }
-  out.normal_force = Fn;
-  out.overlap = delta;
+  detail::assemble(n, hn, Fcoh, delta, R_eff, I_r, ci, 0.0, vtr, dw, false, pc, dt, update, h, out);
+  out.torque_j = Vec3::Zero();
   return true;
 }
 
