@@ -28,6 +28,8 @@ ap.add_argument("--repeats", type=int, default=3)
 ap.add_argument("--np", type=int, default=1)
 ap.add_argument("--sid", default=os.path.join(ROOT, "build", "bin", "sid"))
 ap.add_argument("--out", default=os.path.join(ROOT, "runs", "bench"))
+ap.add_argument("--wave", type=float, default=0.0,
+                help="piston-impact run: freeze the floor raft z < 2 mm and launch x < 2R at this speed (m/s)")
 a = ap.parse_args()
 bed = os.path.abspath(a.bed)
 if not os.path.exists(bed):
@@ -55,13 +57,34 @@ thermo_every = {a.steps}
 progress_seconds = 1e9
 lost_particles = "delete"
 """)
+    if a.wave > 0:
+        f.write(f"""[[set]]
+region = [-1, 1, -1, 1, -1, 0.002]
+frozen = true
+[[set]]
+region = [-1, 0.0025, -1, 1, -1, 1]
+velocity = [{a.wave}, 0.0, 0.0]
+""")
+deck = os.path.join(HERE, "liggghts", "in.bench")
+if a.wave > 0:  # the same run in LIGGGHTS: freeze + velocity set after read_data, as the authors' in.shock
+    deck = os.path.join(a.out, "in.bench_wave")
+    text = open(os.path.join(HERE, "liggghts", "in.bench")).read()
+    text = text.replace("timestep        1.0e-6", f"""region floor block INF INF INF INF INF 0.002 units box
+group floor region floor
+region piston block INF 0.0025 INF INF INF INF units box
+group piston region piston
+fix freezer floor freeze
+velocity piston set {a.wave} 0 0 units box
+timestep        1.0e-6""")
+    assert "fix freezer" in text
+    open(deck, "w").write(text)
 
 
 def run_liggghts(k):
     d = os.path.join(a.out, f"liggghts_{k}")
     os.makedirs(d, exist_ok=True)
     subprocess.run(["cp", os.path.join(HERE, "liggghts", "physics.in"), d], check=True)
-    cmd = mpirun + ["liggghts", "-in", os.path.join(HERE, "liggghts", "in.bench"), "-var", "data", bed,
+    cmd = mpirun + ["liggghts", "-in", deck, "-var", "data", bed,
                     "-var", "nsteps", str(a.steps), "-var", "nwarm", str(a.warm), "-log", "log.bench",
                     "-screen", "none"]
     subprocess.run(cmd, cwd=d, env=env, check=True)
@@ -89,5 +112,5 @@ for k in range(a.repeats):
 ml, ms = statistics.median(lig), statistics.median(sid)
 print(f"median: LIGGGHTS {ml / 1e6:.3f} M particle-steps/s, sid {ms / 1e6:.3f} M; ratio sid/LIGGGHTS = "
       f"{ms / ml:.2f} (per core: {ms / ml:.2f} at equal ranks)")
-json.dump({"bed": bed, "particles": n, "steps": a.steps, "ranks": a.np, "liggghts": lig, "sid": sid,
+json.dump({"bed": bed, "particles": n, "steps": a.steps, "ranks": a.np, "wave_speed": a.wave, "liggghts": lig, "sid": sid,
            "ratio": ms / ml}, open(os.path.join(a.out, "bench.json"), "w"), indent=2)
