@@ -43,6 +43,16 @@ add_library(sid_engine STATIC
 target_include_directories(sid_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
 target_link_libraries(sid_engine PUBLIC Eigen3::Eigen)
 
+# Slab geometry and load balancing along x: pure functions, METIS, no MPI.
+find_library(METIS_LIB metis REQUIRED)
+find_path(METIS_INCLUDE metis.h REQUIRED)
+add_library(sid_decomposition STATIC
+  decomposition/slab_decomposition.cpp
+  decomposition/load_balance.cpp
+)
+target_include_directories(sid_decomposition PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${METIS_INCLUDE})
+target_link_libraries(sid_decomposition PRIVATE ${METIS_LIB})
+
 # File formats and configuration.
 add_library(sid_io STATIC
   io/config.cpp
