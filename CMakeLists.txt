@@ -78,9 +78,16 @@ add_library(sid_theory STATIC
 )
 target_include_directories(sid_theory PUBLIC ${CMAKE_SOURCE_DIR}/src)
 
+# The MPI seam: slab exchange and parallel output.
+add_library(sid_parallel STATIC
+  decomposition/mpi_slab_exchange.cpp
+  io/parallel_output.cpp
+)
+target_link_libraries(sid_parallel PUBLIC sid_decomposition sid_io sid_engine MPI::MPI_CXX)
+
 add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(sid PRIVATE sid_io sid_engine sid_theory MPI::MPI_CXX)
+target_link_libraries(sid PRIVATE sid_parallel sid_io sid_engine sid_theory MPI::MPI_CXX)
 
 include(CTest)
 if(BUILD_TESTING)

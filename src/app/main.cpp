@@ -10,8 +10,6 @@
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
-  int ranks = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   CLI::App app{"sid: MPI-parallel soft-sphere DEM for granular solitary waves and surface dilation"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "sid 0.1.0");
@@ -43,13 +41,7 @@ int main(int argc, char** argv) {
   } else if (*predict) {
     rc = sid::predict_command(po);
   } else if (*run) {
-    if (ranks > 1) {
-      std::cerr
-          << "sid: error: this build runs on one rank; the slab decomposition across ranks is not in yet\n";
-      rc = 2;
-    } else {
-      rc = sid::run_command(ro);
-    }
+    rc = sid::run_command(ro);
   }
   MPI_Finalize();
   return rc;

@@ -1,19 +1,24 @@
 #include "app/run_command.h"
 
+#include <mpi.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "app/diagnostics.h"
 #include "app/generators.h"
 #include "app/simulation.h"
+#include "decomposition/mpi_slab_exchange.h"
 #include "io/config.h"
 #include "io/liggghts_data.h"
 #include "io/liggghts_dump.h"
+#include "io/parallel_output.h"
 #include "io/summary.h"
 
 namespace sid {
@@ -42,17 +47,23 @@ std::string hms(double s) {
 
 int run_command(const RunOptions& opt) {
   namespace fs = std::filesystem;
+  MPI_Comm comm = MPI_COMM_WORLD;
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
+  const bool root = rank == 0;
+  const bool quiet = opt.quiet || !root;
   RunConfig cfg;
   try {
     cfg = load_config(opt.config);
   } catch (const ConfigError& e) {
-    std::cerr << "sid: error: " << e.what() << "\n";
-    return 2;
+    if (root) std::cerr << "sid: error: " << e.what() << "\n";
+    return 2;  // every rank parses the same file and fails the same way
   }
   const fs::path out =
       opt.output_dir.empty() ? fs::path(fs::path(opt.config).stem().string()) : fs::path(opt.output_dir);
   try {
-    fs::create_directories(out);
+    if (root) fs::create_directories(out);
     // Particles: data file or generator.
     DataFile data;
     if (!cfg.initial.empty()) {
@@ -84,10 +95,25 @@ int run_command(const RunOptions& opt) {
     if (!cfg.skin_given) cfg.sim.skin = 0.5 * r_max;
     MaterialTable mt(cfg.species, cfg.interaction);
     Simulation sim(cfg.sim, mt);
+    // Slabs along x, one per rank; faces snap to columns one pair cutoff + skin wide.
+    std::unique_ptr<MpiSlabExchange> exchange;
+    if (ranks > 1) {
+      const double range = 2.0 * r_max + cfg.sim.skin;
+      SlabGeometry geo{cfg.sim.domain.lo[0], cfg.sim.domain.hi[0], range, range, cfg.sim.domain.periodic[0]};
+      try {
+        exchange = std::make_unique<MpiSlabExchange>(comm, SlabDecomposition::uniform(geo, ranks),
+                                                     static_cast<int>(cfg.sim.walls.size()));
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(std::string("cannot split the domain over ") + std::to_string(ranks) +
+                          " ranks: " + e.what());
+      }
+      sim.set_exchange(exchange.get());
+    }
     if (!cfg.initial.empty()) {
       sim.store().reserve(data.atoms.size());
       for (const auto& a : data.atoms)
-        sim.add_particle(a.id, a.type - 1, 0.5 * a.diameter, a.density, a.x, a.v, a.w);
+        if (!exchange || exchange->owns(a.x))  // every rank reads the file and keeps its own slab
+          sim.add_particle(a.id, a.type - 1, 0.5 * a.diameter, a.density, a.x, a.v, a.w);
     } else {
       const std::int64_t placed = generate_particles(sim, *cfg.generate);
       if (placed < cfg.generate->count)
@@ -96,6 +122,12 @@ int run_command(const RunOptions& opt) {
                           " non-overlapping particles in the region");
     }
     ParticleStore& s = sim.store();
+    if (exchange) {  // generators run identically on every rank; keep this slab's part
+      std::vector<std::size_t> foreign;
+      for (std::size_t i = 0; i < s.n_owned(); ++i)
+        if (!exchange->owns(s.x[i])) foreign.push_back(i);
+      s.remove_owned(foreign);
+    }
     for (const SetOp& op : cfg.sets)
       for (std::size_t i = 0; i < s.n_owned(); ++i) {
         if (!selected(op, s.id[i], s.x[i])) continue;
@@ -106,51 +138,71 @@ int run_command(const RunOptions& opt) {
     // Time-step check at the impact speed.
     double speed = cfg.impact_speed;
     if (speed <= 0) {
-      speed = std::max(max_speed(s), std::sqrt(2.0 * cfg.sim.gravity.norm() * cfg.sim.domain.length(2)));
+      const double vmax = exchange ? exchange->max_all(max_speed(s)) : max_speed(s);
+      speed = std::max(vmax, std::sqrt(2.0 * cfg.sim.gravity.norm() * cfg.sim.domain.length(2)));
       if (speed <= 0) speed = 1.0;
       cfg.impact_speed = speed;
     }
     const std::string warn = check_timestep(cfg, mt, r_min, speed);
-    if (!warn.empty()) std::cerr << "sid: " << warn << "\n";
+    if (!warn.empty() && root) std::cerr << "sid: " << warn << "\n";
     if (cfg.thermo_every == 0) cfg.thermo_every = std::max<std::uint64_t>(1, cfg.steps / 100);
-    {
+    if (root) {
       std::ofstream echo(out / "config.toml");
       echo << config_echo(cfg);
     }
+    // Global views of per-rank results.
+    auto global_energy = [&] {
+      const EnergyReport e = energy_report(sim);
+      return exchange ? reduce_energy(e, comm) : e;
+    };
+    auto global_count = [&](std::int64_t v) { return exchange ? exchange->sum_all(v) : v; };
+    auto global_frame = [&] { return exchange ? gather_frame(dump_frame(sim), comm) : dump_frame(sim); };
 
     sim.setup();
-    std::ofstream thermo(out / "thermo.csv");
-    thermo.precision(10);
-    thermo << "step,time_s,kinetic_J,rotational_J,elastic_J,contacts,max_overlap_over_R,rebuilds\n";
+    std::ofstream thermo;
+    if (root) {
+      thermo.open(out / "thermo.csv");
+      thermo.precision(10);
+      thermo << "step,time_s,kinetic_J,rotational_J,elastic_J,contacts,max_overlap_over_R,rebuilds\n";
+    }
     auto write_thermo = [&] {
-      const EnergyReport e = energy_report(sim);
+      const EnergyReport e = global_energy();
       const auto& c = sim.counters();
+      const std::int64_t contacts = global_count(static_cast<std::int64_t>(c.last.contacts));
+      if (!root) return;
       thermo << c.step << "," << c.time << "," << e.kinetic_translational << "," << e.kinetic_rotational
-             << "," << e.elastic << "," << c.last.contacts << "," << e.max_overlap_ratio << "," << c.rebuilds
+             << "," << e.elastic << "," << contacts << "," << e.max_overlap_ratio << "," << c.rebuilds
              << "\n";
     };
     write_thermo();
     std::FILE* traj = nullptr;
     if (cfg.dump_every > 0) {
-      traj = std::fopen((out / "trajectory.dump").c_str(), "w");
-      if (!traj) throw std::runtime_error((out / "trajectory.dump").string() + ": cannot write");
-      append_dump(traj, dump_frame(sim));
+      const DumpFrame fr = global_frame();
+      if (root) {
+        traj = std::fopen((out / "trajectory.dump").c_str(), "w");
+        if (!traj) throw std::runtime_error((out / "trajectory.dump").string() + ": cannot write");
+        append_dump(traj, fr);
+      }
     }
-    const std::size_t n0 = s.n_owned();
-    if (!opt.quiet)
+    const std::int64_t n0 = global_count(static_cast<std::int64_t>(s.n_owned()));
+    if (!quiet)
       std::cout << "sid: " << n0 << " particles, " << cfg.steps << " steps of " << cfg.sim.dt << " s -> "
-                << out.string() << "\n";
+                << out.string() << (ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : std::string())
+                << "\n";
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     auto last = t0;
     double particle_steps = 0;
     for (std::uint64_t k = 0; k < cfg.steps; ++k) {
       sim.step();
-      particle_steps += static_cast<double>(s.n_owned());
+      particle_steps += static_cast<double>(n0);
       if (sim.counters().step % cfg.thermo_every == 0) write_thermo();
-      if (traj && sim.counters().step % cfg.dump_every == 0) append_dump(traj, dump_frame(sim));
+      if (cfg.dump_every > 0 && sim.counters().step % cfg.dump_every == 0) {
+        const DumpFrame fr = global_frame();
+        if (traj) append_dump(traj, fr);
+      }
       const auto now = clock::now();
-      if (!opt.quiet && std::chrono::duration<double>(now - last).count() >= cfg.progress_seconds) {
+      if (!quiet && std::chrono::duration<double>(now - last).count() >= cfg.progress_seconds) {
         last = now;
         const double el = std::chrono::duration<double>(now - t0).count();
         const double frac = static_cast<double>(k + 1) / cfg.steps;
@@ -162,43 +214,51 @@ int run_command(const RunOptions& opt) {
     }
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     if (traj && std::fclose(traj) != 0) throw std::runtime_error("trajectory.dump: write failed");
-    write_dump((out / cfg.final_dump).string(), dump_frame(sim));
-    const EnergyReport e = energy_report(sim);
+    const DumpFrame final_frame = global_frame();
+    if (root) write_dump((out / cfg.final_dump).string(), final_frame);
+    const EnergyReport e = global_energy();
     const auto& c = sim.counters();
+    const std::int64_t n_final = global_count(static_cast<std::int64_t>(s.n_owned()));
+    const std::int64_t lost = global_count(static_cast<std::int64_t>(c.lost));
+    const std::int64_t movers_removed = global_count(static_cast<std::int64_t>(c.movers_removed));
+    const std::int64_t contacts = global_count(static_cast<std::int64_t>(c.last.contacts));
     nlohmann::json j = {
         {"sid_version", "0.1.0"},
         {"config", fs::absolute(opt.config).string()},
         {"particles_initial", n0},
-        {"particles_final", s.n_owned()},
+        {"particles_final", n_final},
+        {"ranks", ranks},
         {"steps", c.step},
         {"timestep_s", cfg.sim.dt},
         {"simulated_time_s", c.time},
         {"wall_time_s", wall},
         {"particle_steps_per_second", wall > 0 ? particle_steps / wall : 0.0},
         {"neighbor_rebuilds", c.rebuilds},
-        {"lost_particles", c.lost},
-        {"movers_removed", c.movers_removed},
+        {"lost_particles", lost},
+        {"movers_removed", movers_removed},
         {"kinetic_energy_J", e.kinetic_translational},
         {"rotational_energy_J", e.kinetic_rotational},
         {"elastic_energy_J", e.elastic},
-        {"contacts", c.last.contacts},
+        {"contacts", contacts},
         {"max_overlap_over_radius", e.max_overlap_ratio},
         {"impact_speed_for_dt_check_m_per_s", cfg.impact_speed},
         {"final_dump", cfg.final_dump},
     };
-    write_json_atomic((out / "summary.json").string(), j);
-    if (!opt.quiet)
+    if (root) write_json_atomic((out / "summary.json").string(), j);
+    if (!quiet)
       std::printf("sid: done in %.2f s (%.3g M particle-steps/s); results in %s\n", wall,
                   wall > 0 ? particle_steps / wall / 1e6 : 0.0, out.string().c_str());
     return 0;
   } catch (const ConfigError& e) {
-    std::cerr << "sid: error: " << e.what() << "\n";
+    if (root) std::cerr << "sid: error: " << e.what() << "\n";  // raised alike on every rank
     return 2;
   } catch (const LostParticleError& e) {
-    std::cerr << "sid: error: " << e.what() << "\n";
+    // Raised on every rank together; the rank that lost the particle knows which one.
+    if (std::string(e.what()).rfind("particle ", 0) == 0) std::cerr << "sid: error: " << e.what() << "\n";
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << "sid: error: " << e.what() << "\n";
+    std::cerr << "sid: error (rank " << rank << "): " << e.what() << "\n";
+    if (ranks > 1) MPI_Abort(comm, 1);  // the other ranks may be waiting in a collective
     return 1;
   }
 }

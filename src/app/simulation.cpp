@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <string>
 
 namespace sid {
 
@@ -41,7 +42,8 @@ void Simulation::setup() {
     fl &= static_cast<std::uint8_t>(~kMover);
     if ((fl & kFrozen) && !store_.v[i].isZero(0)) fl |= kMover;
   }
-  range_ = 2.0 * max_radius() + settings_.skin;
+  const double r_max = ex_ ? ex_->max_all(max_radius()) : max_radius();
+  range_ = 2.0 * r_max + settings_.skin;
   const Domain& d = settings_.domain;
   for (int a = 0; a < 3; ++a)
     if (d.periodic[a] && d.length(a) < 2.0 * range_) {
@@ -58,6 +60,7 @@ void Simulation::setup() {
 void Simulation::check_lost() {
   const Domain& d = settings_.domain;
   std::vector<std::size_t> gone;
+  std::string error;
   for (std::size_t i = 0; i < store_.n_owned(); ++i) {
     bool out = false;
     for (int a = 0; a < 3 && !out; ++a) {
@@ -70,7 +73,7 @@ void Simulation::check_lost() {
       ++c_.movers_removed;
     } else if (settings_.lost == LostPolicy::kDelete) {
       ++c_.lost;
-    } else {
+    } else if (error.empty()) {
       std::ostringstream m;
       m.precision(9);
       const Vec3& x = store_.x[i];
@@ -78,10 +81,15 @@ void Simulation::check_lost() {
       m << "particle " << store_.id[i] << " left the domain at step " << c_.step << ": x = (" << x[0] << ", "
         << x[1] << ", " << x[2] << ") m, v = (" << v[0] << ", " << v[1] << ", " << v[2]
         << ") m/s (set [run] lost_particles = \"delete\" to remove such particles)";
-      throw LostParticleError(m.str());
+      error = m.str();
     }
     gone.push_back(i);
   }
+  // Every rank must stop together, also those that lost nothing.
+  const bool any_error = ex_ ? ex_->any(!error.empty()) : !error.empty();
+  if (any_error)
+    throw LostParticleError(error.empty() ? std::string("a particle left the domain on another rank")
+                                          : error);
   store_.remove_owned(gone);
 }
 
@@ -99,10 +107,13 @@ void Simulation::rebuild() {
       else if (p >= d.hi[a])
         p -= d.length(a);
     }
+  // Particles that crossed a slab face go to their new owner with every history that involves them.
+  if (ex_) ex_->migrate(store_, nl_.saved(), movers_.histories());
   check_lost();
   // Grid over the box plus one interaction range on every side; the top follows the highest particle.
   Vec3 lo = d.lo - Vec3::Constant(range_), hi = d.hi + Vec3::Constant(range_);
   for (std::size_t i = 0; i < store_.n_owned(); ++i) hi[2] = std::max(hi[2], store_.x[i][2] + range_);
+  if (ex_) hi[2] = ex_->max_all(hi[2]);  // one global grid: the ordering keys must agree on every rank
   const CellGrid grid = CellGrid::covering(lo, hi, range_);
   // Owned particles in cell order for cache locality.
   {
@@ -115,6 +126,7 @@ void Simulation::rebuild() {
     });
     store_.permute_owned(perm);
   }
+  if (ex_) ex_->build_halo(store_, range_);
   images_.build(store_, d, range_);
   nl_.build(store_, d, grid, settings_.skin);
   movers_.index(store_);
@@ -125,15 +137,15 @@ void Simulation::rebuild() {
 }
 
 bool Simulation::needs_rebuild() const {
-  if (max_drift2_ > 0.25 * settings_.skin * settings_.skin) return true;
+  bool local = max_drift2_ > 0.25 * settings_.skin * settings_.skin;
   // Movers are checked against the box every step so that none travels far outside it.
   const Domain& d = settings_.domain;
-  for (std::size_t i = 0; i < store_.n_owned(); ++i) {
+  for (std::size_t i = 0; i < store_.n_owned() && !local; ++i) {
     if (!store_.mover(i)) continue;
     for (int a = 0; a < 3; ++a)
-      if (!d.periodic[a] && (store_.x[i][a] < d.lo[a] || (store_.x[i][a] > d.hi[a] && a != 2))) return true;
+      if (!d.periodic[a] && (store_.x[i][a] < d.lo[a] || (store_.x[i][a] > d.hi[a] && a != 2))) local = true;
   }
-  return false;
+  return ex_ ? ex_->any(local) : local;  // a global decision: every rank rebuilds at the same step
 }
 
 void Simulation::compute_forces(bool update) {
@@ -164,10 +176,12 @@ void Simulation::step() {
     if ((count_movers || !store_.mover(i)) && d2 > drift2) drift2 = d2;
   }
   max_drift2_ = drift2;
-  if (needs_rebuild())
+  if (needs_rebuild()) {
     rebuild();
-  else
+  } else {
+    if (ex_) ex_->forward(store_, dt);
     images_.update(store_);
+  }
   compute_forces(true);
   const std::size_t m = store_.n_owned();
   for (std::size_t i = 0; i < m; ++i) {

@@ -10,6 +10,7 @@
 #include "core/domain.h"
 #include "core/material_table.h"
 #include "core/particle_store.h"
+#include "decomposition/domain_exchange.h"
 #include "decomposition/periodic_images.h"
 #include "neighbor/neighbor_list.h"
 #include "physics/force_compute.h"
@@ -61,6 +62,11 @@ class Simulation {
   const MoverContacts& mover_contacts() const { return movers_; }
   const StepCounters& counters() const { return c_; }
 
+  // Runs this rank's part of a decomposed domain: global decisions, migration and halo go through `ex`
+  // (not owned; nullptr = the whole domain on one rank).
+  void set_exchange(DomainExchange* ex) { ex_ = ex; }
+  DomainExchange* exchange() const { return ex_; }
+
   // Adds an owned particle; mass from density. Valid before setup().
   void add_particle(std::int64_t id, int species, double radius, double density, const Vec3& x,
                     const Vec3& v = Vec3::Zero(), const Vec3& w = Vec3::Zero(), bool frozen = false);
@@ -91,6 +97,7 @@ class Simulation {
   WallCandidates wall_cand_;
   double max_drift2_ = 0;  // largest squared displacement since the last build, from the drift loop
   StepCounters c_;
+  DomainExchange* ex_ = nullptr;
   double range_ = 0;  // pair cutoff + skin
   bool ready_ = false;
 };

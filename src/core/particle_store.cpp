@@ -65,6 +65,24 @@ std::size_t ParticleStore::add_ghost(std::size_t src, const ImageCode& image) {
   return size() - 1;
 }
 
+std::size_t ParticleStore::add_remote_ghost(std::int64_t gid, int sp, std::uint8_t flag, double rad, double m,
+                                            const Vec3& pos, const Vec3& vel, const Vec3& omega) {
+  id.push_back(gid);
+  species.push_back(sp);
+  flags.push_back(flag);
+  radius.push_back(rad);
+  mass.push_back(m);
+  x.push_back(pos);
+  v.push_back(vel);
+  w.push_back(omega);
+  f.push_back(Vec3::Zero());
+  t.push_back(Vec3::Zero());
+  x_at_build.push_back(pos);
+  image_of.push_back(-1);
+  img.push_back(ImageCode{});
+  return size() - 1;
+}
+
 void ParticleStore::clear_ghosts() {
   const std::size_t n = n_owned_;
   id.resize(n);

@@ -62,6 +62,9 @@ class ParticleStore {
                         const Vec3& omega, std::uint8_t flag = 0);
   // Ghosts copy the kinematic state of their source; forces on them are never used.
   std::size_t add_ghost(std::size_t src, const ImageCode& image);
+  // A ghost received from another rank (no local source; img 0).
+  std::size_t add_remote_ghost(std::int64_t gid, int sp, std::uint8_t flag, double rad, double m,
+                               const Vec3& pos, const Vec3& vel, const Vec3& omega);
   void clear_ghosts();
   // Reorders owned particles by `perm` (new position k holds old perm[k]); ghosts must be cleared first.
   void permute_owned(const std::vector<std::size_t>& perm);

@@ -62,6 +62,8 @@ class NeighborList {
   void build(const ParticleStore& s, const Domain& d, const CellGrid& g, double skin);
   // Saves the histories of pairs touching at the last pass, by PairKey (call before the store is reordered).
   void save_histories(const ParticleStore& s);
+  // The saved histories between save_histories() and build() (migration adds those of arriving particles).
+  std::vector<std::pair<PairKey, ContactHistory>>& saved() { return saved_; }
   std::size_t pairs() const { return partner.size(); }
   // Work arrays of the force loop (kept to avoid reallocation every step).
   std::vector<std::uint32_t> scratch_entry;

@@ -90,6 +90,11 @@ check(r.returncode == 0 and all(k in r.stdout for k in ("restitution", "periodic
 if shutil.which("mpirun"):
     r = subprocess.run(["mpirun", "-np", "2", "--oversubscribe", SID, "run", "gas.toml", "-o", "gas2", "-q"], cwd=WORK,
                        env=ENV, capture_output=True, text=True)
-    check(r.returncode != 0 and "one rank" in r.stderr, "more than one rank is refused with a message")
+    same = r.returncode == 0 and open(os.path.join(WORK, "gas", "final.dump")).read() == open(
+        os.path.join(WORK, "gas2", "final.dump")).read()
+    check(same, "mpirun -np 2 gives the same final.dump as one rank, bit for bit")
+    r = subprocess.run(["mpirun", "-np", "12", "--oversubscribe", SID, "run", "gas.toml", "-o", "gas12", "-q"],
+                       cwd=WORK, env=ENV, capture_output=True, text=True)
+    check(r.returncode == 2 and "allows at most" in r.stderr, f"too many ranks: exit 2 naming the maximum ({r.stderr.strip()[:200]})")
 print("FAILED: " + "; ".join(failures) if failures else "all passed")
 sys.exit(1 if failures else 0)

@@ -1,0 +1,232 @@
+#include "decomposition/mpi_slab_exchange.h"
+
+#include <algorithm>
+#include <cstring>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace sid {
+
+namespace {
+
+// What travels with a particle: its identity and kinematic state (wall histories follow separately).
+struct ParticleRecord {
+  std::int64_t id;
+  std::int32_t species;
+  std::uint8_t flags, wall_touch, pad[2];
+  double radius, mass, x[3], v[3], w[3];
+};
+struct HistoryRecord {
+  PairKey key;
+  ContactHistory h;
+};
+
+ParticleRecord record_of(const ParticleStore& s, std::size_t i) {
+  ParticleRecord r{};
+  r.id = s.id[i];
+  r.species = s.species[i];
+  r.flags = s.flags[i];
+  r.wall_touch = i < s.wall_touch.size() ? s.wall_touch[i] : 0;
+  r.radius = s.radius[i];
+  r.mass = s.mass[i];
+  for (int k = 0; k < 3; ++k) {
+    r.x[k] = s.x[i][k];
+    r.v[k] = s.v[i][k];
+    r.w[k] = s.w[i][k];
+  }
+  return r;
+}
+
+template <class T>
+std::vector<T> exchange_with(MPI_Comm comm, int peer_send, const std::vector<T>& out, int peer_recv,
+                             int tag) {
+  // Counts first, then payloads as bytes (all ranks run the same binary, so layouts agree).
+  long n_out = static_cast<long>(out.size()), n_in = 0;
+  MPI_Sendrecv(&n_out, 1, MPI_LONG, peer_send < 0 ? MPI_PROC_NULL : peer_send, tag, &n_in, 1, MPI_LONG,
+               peer_recv < 0 ? MPI_PROC_NULL : peer_recv, tag, comm, MPI_STATUS_IGNORE);
+  if (peer_recv < 0) n_in = 0;
+  std::vector<T> in(static_cast<std::size_t>(n_in));
+  MPI_Sendrecv(out.data(), static_cast<int>(out.size() * sizeof(T)), MPI_BYTE,
+               peer_send < 0 ? MPI_PROC_NULL : peer_send, tag + 1, in.data(),
+               static_cast<int>(in.size() * sizeof(T)), MPI_BYTE, peer_recv < 0 ? MPI_PROC_NULL : peer_recv,
+               tag + 1, comm, MPI_STATUS_IGNORE);
+  return in;
+}
+
+}  // namespace
+
+MpiSlabExchange::MpiSlabExchange(MPI_Comm comm, SlabDecomposition slabs, int n_walls)
+    : comm_(comm), slabs_(std::move(slabs)), n_walls_(n_walls) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &size_);
+  if (slabs_.ranks() != size_) throw std::invalid_argument("slab count differs from the rank count");
+  if (slabs_.geometry().periodic_x && size_ > 1)
+    throw std::invalid_argument("periodic x across several ranks is not supported yet");
+  left_ = slabs_.left(rank_);
+  right_ = slabs_.right(rank_);
+}
+
+double MpiSlabExchange::max_all(double v) {
+  double r = v;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return r;
+}
+
+std::int64_t MpiSlabExchange::sum_all(std::int64_t v) {
+  long long a = v, r = 0;
+  MPI_Allreduce(&a, &r, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  return r;
+}
+
+double MpiSlabExchange::sum_all_double(double v) {
+  double r = 0;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  return r;
+}
+
+void MpiSlabExchange::migrate(ParticleStore& s, SavedHistories& saved, MoverHistories& movers) {
+  if (s.n_ghost() != 0) throw std::logic_error("migrate with ghosts present");
+  std::vector<ParticleRecord> out[2];
+  std::vector<ContactHistory> out_walls[2];
+  std::vector<HistoryRecord> out_hist[2], out_mhist[2];
+  std::set<std::int64_t> leaving[2];
+  std::vector<std::size_t> gone;
+  for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    const int dest = slabs_.owner(s.x[i][0]);
+    if (dest == rank_) continue;
+    const int side = dest == left_ ? 0 : dest == right_ ? 1 : -1;
+    if (side < 0)
+      throw std::runtime_error("particle " + std::to_string(s.id[i]) +
+                               " crossed more than one slab between two "
+                               "neighbor rebuilds (slabs too thin for its speed)");
+    out[side].push_back(record_of(s, i));
+    for (int q = 0; q < n_walls_; ++q) out_walls[side].push_back(s.wall_history[i * n_walls_ + q]);
+    leaving[side].insert(s.id[i]);
+    gone.push_back(i);
+  }
+  for (int side = 0; side < 2; ++side) {
+    if (leaving[side].empty()) continue;
+    for (const auto& [key, h] : saved)
+      if (leaving[side].count(key.lo) || leaving[side].count(key.hi)) out_hist[side].push_back({key, h});
+    for (const auto& [key, h] : movers)
+      if (leaving[side].count(key.lo) || leaving[side].count(key.hi)) out_mhist[side].push_back({key, h});
+  }
+  s.remove_owned(gone);
+  // Left-going messages arrive from the right neighbor and vice versa.
+  std::vector<ParticleRecord> in[2] = {exchange_with(comm_, left_, out[0], right_, 10),
+                                       exchange_with(comm_, right_, out[1], left_, 20)};
+  std::vector<ContactHistory> in_walls[2] = {exchange_with(comm_, left_, out_walls[0], right_, 30),
+                                             exchange_with(comm_, right_, out_walls[1], left_, 40)};
+  std::vector<HistoryRecord> in_hist[2] = {exchange_with(comm_, left_, out_hist[0], right_, 50),
+                                           exchange_with(comm_, right_, out_hist[1], left_, 60)};
+  for (int side = 0; side < 2; ++side) {
+    for (std::size_t k = 0; k < in[side].size(); ++k) {
+      const ParticleRecord& r = in[side][k];
+      const std::size_t i = s.add_owned(r.id, r.species, r.radius, r.mass, Vec3(r.x[0], r.x[1], r.x[2]),
+                                        Vec3(r.v[0], r.v[1], r.v[2]), Vec3(r.w[0], r.w[1], r.w[2]), r.flags);
+      s.wall_touch[i] = r.wall_touch;
+      for (int q = 0; q < n_walls_; ++q) s.wall_history[i * n_walls_ + q] = in_walls[side][k * n_walls_ + q];
+    }
+    // Copies of a contact held by two ranks are identical, so duplicates are simply dropped.
+    for (const HistoryRecord& hr : in_hist[side]) saved.emplace_back(hr.key, hr.h);
+  }
+  std::vector<HistoryRecord> in_mhist[2] = {exchange_with(comm_, left_, out_mhist[0], right_, 65),
+                                            exchange_with(comm_, right_, out_mhist[1], left_, 75)};
+  for (int side = 0; side < 2; ++side)
+    for (const HistoryRecord& hr : in_mhist[side]) movers.emplace(hr.key, hr.h);
+  std::sort(saved.begin(), saved.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  saved.erase(std::unique(saved.begin(), saved.end(),
+                          [](const auto& a, const auto& b) { return a.first == b.first; }),
+              saved.end());
+}
+
+void MpiSlabExchange::build_halo(ParticleStore& s, double range) {
+  send_left_.clear();
+  send_right_.clear();
+  const double lo = slabs_.lo(rank_), hi = slabs_.hi(rank_);
+  std::vector<ParticleRecord> out_l, out_r, mine_movers;
+  for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    if (s.mover(i)) {
+      mine_movers.push_back(record_of(s, i));
+      continue;
+    }
+    if (left_ >= 0 && s.x[i][0] < lo + range) {
+      send_left_.push_back(static_cast<std::int32_t>(i));
+      out_l.push_back(record_of(s, i));
+    }
+    if (right_ >= 0 && s.x[i][0] >= hi - range) {
+      send_right_.push_back(static_cast<std::int32_t>(i));
+      out_r.push_back(record_of(s, i));
+    }
+  }
+  const std::vector<ParticleRecord> from_right = exchange_with(comm_, left_, out_l, right_, 70);
+  const std::vector<ParticleRecord> from_left = exchange_with(comm_, right_, out_r, left_, 80);
+  auto add = [&](const ParticleRecord& r) {
+    s.add_remote_ghost(r.id, r.species, r.flags, r.radius, r.mass, Vec3(r.x[0], r.x[1], r.x[2]),
+                       Vec3(r.v[0], r.v[1], r.v[2]), Vec3(r.w[0], r.w[1], r.w[2]));
+  };
+  first_ghost_left_ = s.size();
+  for (const auto& r : from_left) add(r);
+  ghosts_from_left_ = from_left.size();
+  first_ghost_right_ = s.size();
+  for (const auto& r : from_right) add(r);
+  ghosts_from_right_ = from_right.size();
+  // Every rank keeps a copy of every mover: they are few and cross slab faces between rebuilds.
+  int n_mine = static_cast<int>(mine_movers.size() * sizeof(ParticleRecord));
+  std::vector<int> counts(size_), displs(size_, 0);
+  MPI_Allgather(&n_mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+  for (int r = 1; r < size_; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  std::vector<ParticleRecord> all((displs[size_ - 1] + counts[size_ - 1]) / sizeof(ParticleRecord));
+  MPI_Allgatherv(mine_movers.data(), n_mine, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE,
+                 comm_);
+  mover_ghosts_.clear();
+  const std::size_t mine_begin = displs[rank_] / sizeof(ParticleRecord);
+  const std::size_t mine_end = mine_begin + mine_movers.size();
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (k >= mine_begin && k < mine_end) continue;
+    mover_ghosts_.push_back(static_cast<std::int32_t>(s.size()));
+    add(all[k]);
+  }
+}
+
+void MpiSlabExchange::forward(ParticleStore& s, double dt) {
+  auto pack = [&](const std::vector<std::int32_t>& idx) {
+    sbuf_.resize(idx.size() * 9);
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      const std::size_t i = idx[k];
+      for (int c = 0; c < 3; ++c) {
+        sbuf_[9 * k + c] = s.x[i][c];
+        sbuf_[9 * k + 3 + c] = s.v[i][c];
+        sbuf_[9 * k + 6 + c] = s.w[i][c];
+      }
+    }
+  };
+  auto unpack = [&](std::size_t first, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t g = first + k;
+      for (int c = 0; c < 3; ++c) {
+        s.x[g][c] = rbuf_[9 * k + c];
+        s.v[g][c] = rbuf_[9 * k + 3 + c];
+        s.w[g][c] = rbuf_[9 * k + 6 + c];
+      }
+    }
+  };
+  // To the left neighbor (it receives them as its right ghosts), from the right neighbor.
+  pack(send_left_);
+  rbuf_.resize(ghosts_from_right_ * 9);
+  MPI_Sendrecv(sbuf_.data(), static_cast<int>(sbuf_.size()), MPI_DOUBLE, left_ < 0 ? MPI_PROC_NULL : left_,
+               90, rbuf_.data(), static_cast<int>(rbuf_.size()), MPI_DOUBLE,
+               right_ < 0 ? MPI_PROC_NULL : right_, 90, comm_, MPI_STATUS_IGNORE);
+  unpack(first_ghost_right_, ghosts_from_right_);
+  pack(send_right_);
+  rbuf_.resize(ghosts_from_left_ * 9);
+  MPI_Sendrecv(sbuf_.data(), static_cast<int>(sbuf_.size()), MPI_DOUBLE, right_ < 0 ? MPI_PROC_NULL : right_,
+               91, rbuf_.data(), static_cast<int>(rbuf_.size()), MPI_DOUBLE,
+               left_ < 0 ? MPI_PROC_NULL : left_, 91, comm_, MPI_STATUS_IGNORE);
+  unpack(first_ghost_left_, ghosts_from_left_);
+  // Mover copies drift exactly as their owners do (their force is zero, so v and omega never change).
+  for (const std::int32_t g : mover_ghosts_) s.x[g] += dt * s.v[g];
+}
+
+}  // namespace sid

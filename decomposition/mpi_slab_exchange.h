@@ -1,0 +1,40 @@
+#pragma once
+// DomainExchange over MPI for slabs along x: neighbor-only messages for migration and the halo, one
+// allgather of the (few) kinematic movers per rebuild, allreduce for global decisions.
+#include <mpi.h>
+
+#include <vector>
+
+#include "decomposition/domain_exchange.h"
+#include "decomposition/slab_decomposition.h"
+
+namespace sid {
+
+class MpiSlabExchange final : public DomainExchange {
+ public:
+  MpiSlabExchange(MPI_Comm comm, SlabDecomposition slabs, int n_walls);
+
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+  double max_all(double v) override;
+  std::int64_t sum_all(std::int64_t v) override;
+  double sum_all_double(double v);
+  bool owns(const Vec3& x) const override { return slabs_.owner(x[0]) == rank_; }
+  void migrate(ParticleStore& s, SavedHistories& saved, MoverHistories& movers) override;
+  void build_halo(ParticleStore& s, double range) override;
+  void forward(ParticleStore& s, double dt) override;
+  const SlabDecomposition& slabs() const { return slabs_; }
+
+ private:
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+  SlabDecomposition slabs_;
+  int n_walls_ = 0;
+  int left_ = -1, right_ = -1;
+  std::vector<std::int32_t> send_left_, send_right_;  // owned particles imaged on the neighbors
+  std::size_t ghosts_from_left_ = 0, ghosts_from_right_ = 0, first_ghost_left_ = 0, first_ghost_right_ = 0;
+  std::vector<std::int32_t> mover_ghosts_;
+  std::vector<double> sbuf_, rbuf_;
+};
+
+}  // namespace sid

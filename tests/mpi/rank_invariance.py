@@ -1,0 +1,44 @@
+#!/usr/bin/python3
+"""Rank-count invariance (issue 3): the ~2k-particle dense bed with gravity, walls, a frozen floor raft and
+frozen movers driven along it (plus launched piston grains) run for 2000 steps on NP ranks must end in a
+final state identical bit for bit to the 1-rank run.
+usage: rank_invariance.py SID BED WORKDIR NP   (NP = 1 makes the reference)"""
+import filecmp
+import os
+import subprocess
+import sys
+
+SID, BED, WORK, NP = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], int(sys.argv[4])
+os.makedirs(WORK, exist_ok=True)
+cfg = os.path.join(WORK, "invariance.toml")
+with open(cfg, "w") as f:
+    f.write(f"""[domain]
+walls = ["xlo", "xhi", "zlo"]
+gravity = 1.625
+[[species]]
+name = "base"
+[interaction]
+restitution = 0.55
+[run]
+initial = "{BED}"
+timestep = 1e-6
+steps = 2000
+skin = 0.000625
+lost_particles = "delete"
+[[set]]
+region = [-1, 1, -1, 1, -1, 0.002]
+frozen = true
+[[set]]
+region = [-1, 0.0025, -1, 1, -1, 1]
+velocity = [6.0, 0.5, 1.0]
+""")
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+out = os.path.join(WORK, f"np{NP}")
+subprocess.run(["mpirun", "-np", str(NP), "--oversubscribe", SID, "run", cfg, "-o", out, "-q"], env=env, check=True)
+if NP == 1:
+    print("reference written:", out)
+    sys.exit(0)
+ref = os.path.join(WORK, "np1", "final.dump")
+same = filecmp.cmp(ref, os.path.join(out, "final.dump"), shallow=False)
+print(f"np={NP}: final state {'identical bit for bit' if same else 'DIFFERS'} to np=1")
+sys.exit(0 if same else 1)
