@@ -33,6 +33,9 @@ class DomainExchange {
   // Appends ghosts: the neighbor slabs' owned particles within `range` of this slab, and every mover of every
   // rank that is not owned here.
   virtual void build_halo(ParticleStore& s, double range) = 0;
+  // Called at every rebuild before migrate(): measures the per-column load and moves the slab faces when the
+  // policy says so (the following migrate() then sends particles to their new owners).
+  virtual void maybe_rebalance(const ParticleStore& s, std::uint64_t step) = 0;
   // Every step after the drift: halo ghosts take their owners' x, v, w; mover ghosts drift by dt v locally
   // (their owners do the same arithmetic, so the copies stay bit-identical).
   virtual void forward(ParticleStore& s, double dt) = 0;

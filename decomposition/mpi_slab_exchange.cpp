@@ -1,7 +1,9 @@
 #include "decomposition/mpi_slab_exchange.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -85,60 +87,118 @@ double MpiSlabExchange::sum_all_double(double v) {
   return r;
 }
 
+namespace {
+// Sends out[r] to every rank r and returns what arrived, concatenated in rank order (rank order makes the
+// arrival order independent of timing).
+template <class T>
+std::vector<T> all_to_all(MPI_Comm comm, int size, const std::vector<std::vector<T>>& out) {
+  std::vector<int> sc(size), rc(size), sd(size, 0), rd(size, 0);
+  for (int r = 0; r < size; ++r) sc[r] = static_cast<int>(out[r].size() * sizeof(T));
+  MPI_Alltoall(sc.data(), 1, MPI_INT, rc.data(), 1, MPI_INT, comm);
+  std::vector<char> send;
+  for (int r = 0; r < size; ++r) {
+    sd[r] = static_cast<int>(send.size());
+    const char* p = reinterpret_cast<const char*>(out[r].data());
+    send.insert(send.end(), p, p + sc[r]);
+  }
+  for (int r = 1; r < size; ++r) rd[r] = rd[r - 1] + rc[r - 1];
+  std::vector<T> in((rd[size - 1] + rc[size - 1]) / sizeof(T));
+  MPI_Alltoallv(send.data(), sc.data(), sd.data(), MPI_BYTE, in.data(), rc.data(), rd.data(), MPI_BYTE, comm);
+  return in;
+}
+}  // namespace
+
 void MpiSlabExchange::migrate(ParticleStore& s, SavedHistories& saved, MoverHistories& movers) {
   if (s.n_ghost() != 0) throw std::logic_error("migrate with ghosts present");
-  std::vector<ParticleRecord> out[2];
-  std::vector<ContactHistory> out_walls[2];
-  std::vector<HistoryRecord> out_hist[2], out_mhist[2];
-  std::set<std::int64_t> leaving[2];
+  // Any destination is allowed: after a rebalance a particle may belong several slabs away.
+  std::vector<std::vector<ParticleRecord>> out(size_);
+  std::vector<std::vector<ContactHistory>> out_walls(size_);
+  std::vector<std::vector<HistoryRecord>> out_hist(size_), out_mhist(size_);
+  std::map<std::int64_t, int> leaving;       // id -> destination
+  std::map<std::int64_t, int> leaving_free;  // the same without movers: mover histories follow the free side
   std::vector<std::size_t> gone;
   for (std::size_t i = 0; i < s.n_owned(); ++i) {
     const int dest = slabs_.owner(s.x[i][0]);
     if (dest == rank_) continue;
-    const int side = dest == left_ ? 0 : dest == right_ ? 1 : -1;
-    if (side < 0)
-      throw std::runtime_error("particle " + std::to_string(s.id[i]) +
-                               " crossed more than one slab between two "
-                               "neighbor rebuilds (slabs too thin for its speed)");
-    out[side].push_back(record_of(s, i));
-    for (int q = 0; q < n_walls_; ++q) out_walls[side].push_back(s.wall_history[i * n_walls_ + q]);
-    leaving[side].insert(s.id[i]);
+    if (!s.mover(i)) leaving_free[s.id[i]] = dest;
+    out[dest].push_back(record_of(s, i));
+    for (int q = 0; q < n_walls_; ++q) out_walls[dest].push_back(s.wall_history[i * n_walls_ + q]);
+    leaving[s.id[i]] = dest;
     gone.push_back(i);
   }
-  for (int side = 0; side < 2; ++side) {
-    if (leaving[side].empty()) continue;
-    for (const auto& [key, h] : saved)
-      if (leaving[side].count(key.lo) || leaving[side].count(key.hi)) out_hist[side].push_back({key, h});
-    for (const auto& [key, h] : movers)
-      if (leaving[side].count(key.lo) || leaving[side].count(key.hi)) out_mhist[side].push_back({key, h});
+  // Every history that involves a leaving particle travels with it (to both destinations if both leave).
+  auto route = [](const PairKey& key, const ContactHistory& h, const std::map<std::int64_t, int>& who,
+                  std::vector<std::vector<HistoryRecord>>& dst) {
+    auto a = who.find(key.lo), b = who.find(key.hi);
+    if (a != who.end()) dst[a->second].push_back({key, h});
+    if (b != who.end() && (a == who.end() || b->second != a->second)) dst[b->second].push_back({key, h});
+  };
+  if (!leaving.empty()) {
+    for (const auto& [key, h] : saved) route(key, h, leaving, out_hist);
+    // A mover's contact history lives with the free particle it touches, never with the mover.
+    for (auto it = movers.begin(); it != movers.end();) {
+      const bool moves = leaving_free.count(it->first.lo) || leaving_free.count(it->first.hi);
+      if (moves) {
+        route(it->first, it->second, leaving_free, out_mhist);
+        it = movers.erase(it);
+      } else {
+        ++it;
+      }
+    }
   }
   s.remove_owned(gone);
-  // Left-going messages arrive from the right neighbor and vice versa.
-  std::vector<ParticleRecord> in[2] = {exchange_with(comm_, left_, out[0], right_, 10),
-                                       exchange_with(comm_, right_, out[1], left_, 20)};
-  std::vector<ContactHistory> in_walls[2] = {exchange_with(comm_, left_, out_walls[0], right_, 30),
-                                             exchange_with(comm_, right_, out_walls[1], left_, 40)};
-  std::vector<HistoryRecord> in_hist[2] = {exchange_with(comm_, left_, out_hist[0], right_, 50),
-                                           exchange_with(comm_, right_, out_hist[1], left_, 60)};
-  for (int side = 0; side < 2; ++side) {
-    for (std::size_t k = 0; k < in[side].size(); ++k) {
-      const ParticleRecord& r = in[side][k];
-      const std::size_t i = s.add_owned(r.id, r.species, r.radius, r.mass, Vec3(r.x[0], r.x[1], r.x[2]),
-                                        Vec3(r.v[0], r.v[1], r.v[2]), Vec3(r.w[0], r.w[1], r.w[2]), r.flags);
-      s.wall_touch[i] = r.wall_touch;
-      for (int q = 0; q < n_walls_; ++q) s.wall_history[i * n_walls_ + q] = in_walls[side][k * n_walls_ + q];
-    }
-    // Copies of a contact held by two ranks are identical, so duplicates are simply dropped.
-    for (const HistoryRecord& hr : in_hist[side]) saved.emplace_back(hr.key, hr.h);
+  const std::vector<ParticleRecord> in = all_to_all(comm_, size_, out);
+  const std::vector<ContactHistory> in_walls = all_to_all(comm_, size_, out_walls);
+  const std::vector<HistoryRecord> in_hist = all_to_all(comm_, size_, out_hist);
+  const std::vector<HistoryRecord> in_mhist = all_to_all(comm_, size_, out_mhist);
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    const ParticleRecord& r = in[k];
+    const std::size_t i = s.add_owned(r.id, r.species, r.radius, r.mass, Vec3(r.x[0], r.x[1], r.x[2]),
+                                      Vec3(r.v[0], r.v[1], r.v[2]), Vec3(r.w[0], r.w[1], r.w[2]), r.flags);
+    s.wall_touch[i] = r.wall_touch;
+    for (int q = 0; q < n_walls_; ++q) s.wall_history[i * n_walls_ + q] = in_walls[k * n_walls_ + q];
   }
-  std::vector<HistoryRecord> in_mhist[2] = {exchange_with(comm_, left_, out_mhist[0], right_, 65),
-                                            exchange_with(comm_, right_, out_mhist[1], left_, 75)};
-  for (int side = 0; side < 2; ++side)
-    for (const HistoryRecord& hr : in_mhist[side]) movers.emplace(hr.key, hr.h);
+  // Copies of a contact held by two ranks are identical, so duplicates are simply dropped.
+  for (const HistoryRecord& hr : in_hist) saved.emplace_back(hr.key, hr.h);
+  for (const HistoryRecord& hr : in_mhist) movers.insert_or_assign(hr.key, hr.h);
   std::sort(saved.begin(), saved.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   saved.erase(std::unique(saved.begin(), saved.end(),
                           [](const auto& a, const auto& b) { return a.first == b.first; }),
               saved.end());
+}
+
+void MpiSlabExchange::maybe_rebalance(const ParticleStore& s, std::uint64_t step) {
+  ++rebuilds_since_;
+  if (size_ == 1) return;
+  // Load per column: owned free particles count 1, frozen ones (no pair work among themselves) 1/4.
+  // Integer quarter-counts summed exactly, so every rank sees the same costs.
+  const int nc = slabs_.columns();
+  std::vector<long long> local(nc, 0), global(nc, 0);
+  for (std::size_t i = 0; i < s.n_owned(); ++i) local[slabs_.column_of(s.x[i][0])] += s.frozen(i) ? 1 : 4;
+  MPI_Allreduce(local.data(), global.data(), nc, MPI_LONG_LONG, MPI_SUM, comm_);
+  std::vector<double> cost(global.begin(), global.end());
+  const std::vector<double> now = part_costs(cost, slabs_.cuts());
+  double mx = 0, sum = 0;
+  for (double c : now) mx = std::max(mx, c), sum += c;
+  imbalance_ = sum > 0 ? mx / (sum / size_) : 1.0;
+  if (!policy_.should_rebalance(rebuilds_since_, imbalance_, imbalance_after_last_)) return;
+  const PartitionChoice choice = choose_partition(
+      cost, size_, PartSizeLimits{slabs_.min_columns_per_slab(), slabs_.min_columns_last_slab()});
+  std::vector<int> cuts = choice.best().cuts;
+  // Rank 0 decides so that every rank applies the very same cuts.
+  MPI_Bcast(cuts.data(), static_cast<int>(cuts.size()), MPI_INT, 0, comm_);
+  const double before = imbalance_;
+  slabs_ = SlabDecomposition::from_cuts(slabs_.geometry(), cuts);
+  left_ = slabs_.left(rank_);
+  right_ = slabs_.right(rank_);
+  imbalance_ = imbalance_after_last_ = choice.best().imbalance;
+  rebuilds_since_ = 0;
+  if (rank_ == 0) {
+    char line[256];
+    std::snprintf(line, sizeof line, "step %llu: rebalanced, imbalance %.3f -> %.3f (%s)",
+                  static_cast<unsigned long long>(step), before, imbalance_, describe(choice).c_str());
+    log_.push_back(line);
+  }
 }
 
 void MpiSlabExchange::build_halo(ParticleStore& s, double range) {

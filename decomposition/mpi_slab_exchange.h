@@ -3,9 +3,11 @@
 // allgather of the (few) kinematic movers per rebuild, allreduce for global decisions.
 #include <mpi.h>
 
+#include <string>
 #include <vector>
 
 #include "decomposition/domain_exchange.h"
+#include "decomposition/load_balance.h"
 #include "decomposition/slab_decomposition.h"
 
 namespace sid {
@@ -23,6 +25,11 @@ class MpiSlabExchange final : public DomainExchange {
   void migrate(ParticleStore& s, SavedHistories& saved, MoverHistories& movers) override;
   void build_halo(ParticleStore& s, double range) override;
   void forward(ParticleStore& s, double dt) override;
+  void maybe_rebalance(const ParticleStore& s, std::uint64_t step) override;
+  // Rebalancing: policy (every N rebuilds or above an imbalance) and what happened (one line each).
+  void set_policy(const RebalancePolicy& p) { policy_ = p; }
+  const std::vector<std::string>& balance_log() const { return log_; }
+  double imbalance() const { return imbalance_; }
   const SlabDecomposition& slabs() const { return slabs_; }
 
  private:
@@ -35,6 +42,10 @@ class MpiSlabExchange final : public DomainExchange {
   std::size_t ghosts_from_left_ = 0, ghosts_from_right_ = 0, first_ghost_left_ = 0, first_ghost_right_ = 0;
   std::vector<std::int32_t> mover_ghosts_;
   std::vector<double> sbuf_, rbuf_;
+  RebalancePolicy policy_;
+  int rebuilds_since_ = 0;
+  double imbalance_ = 1.0, imbalance_after_last_ = 1.0;
+  std::vector<std::string> log_;
 };
 
 }  // namespace sid

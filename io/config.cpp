@@ -337,6 +337,14 @@ RunConfig load_config(const std::string& path) {
       if (*de < 0) r.fail("dump_every", "must be >= 0");
       c.dump_every = static_cast<std::uint64_t>(*de);
     }
+    if (auto rb = r.integer("rebalance_every")) {
+      if (*rb < 0) r.fail("rebalance_every", "must be >= 0");
+      c.rebalance_every = static_cast<int>(*rb);
+    }
+    if (auto ri = r.number("rebalance_imbalance")) {
+      if (!(*ri >= 1.0)) r.fail("rebalance_imbalance", "must be >= 1");
+      c.rebalance_imbalance = *ri;
+    }
     c.sim.movers_trigger_rebuild = r.boolean("movers_trigger_rebuild").value_or(false);
     if (auto te = r.integer("thermo_every")) {
       if (*te < 1) r.fail("thermo_every", "must be >= 1");
@@ -465,6 +473,8 @@ std::string config_echo(const RunConfig& c) {
                   {"final_dump", c.final_dump},
                   {"lost_particles", c.sim.lost == LostPolicy::kError ? "error" : "delete"},
                   {"movers_trigger_rebuild", c.sim.movers_trigger_rebuild},
+                  {"rebalance_every", static_cast<std::int64_t>(c.rebalance_every)},
+                  {"rebalance_imbalance", c.rebalance_imbalance},
                   {"dump_every", static_cast<std::int64_t>(c.dump_every)},
                   {"progress_seconds", c.progress_seconds}};
   if (!c.initial.empty()) run.insert("initial", std::filesystem::absolute(c.initial).string());

@@ -50,6 +50,11 @@ const std::vector<SchemaEntry>& config_schema() {
        "a particle leaving the box: \"error\" stops the run naming it, \"delete\" removes and counts it"},
       {"run", "movers_trigger_rebuild", "bool", "-", "false",
        "rebuild neighbor lists when a frozen mover moved skin/2, as LIGGGHTS does (for exact comparisons)"},
+      {"run", "rebalance_every", "integer", "rebuilds", "50",
+       "multi-rank runs: move the slab faces to the measured load every N neighbor rebuilds (0 = never)"},
+      {"run", "rebalance_imbalance", "float", "-", "1.2",
+       "multi-rank runs: also rebalance when max/mean slab load exceeds this (times the last balanced "
+       "value)"},
       {"run", "thermo_every", "integer", "steps", "steps / 100", "interval of thermo.csv rows"},
       {"run", "progress_seconds", "float", "s", "5", "wall-clock interval of progress lines"},
       {"generate", "pattern", "string", "-", "random",

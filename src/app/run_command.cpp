@@ -107,6 +107,10 @@ int run_command(const RunOptions& opt) {
         throw ConfigError(std::string("cannot split the domain over ") + std::to_string(ranks) +
                           " ranks: " + e.what());
       }
+      // rebalance_every = 0 switches both triggers off.
+      exchange->set_policy(cfg.rebalance_every > 0
+                               ? RebalancePolicy{cfg.rebalance_every, cfg.rebalance_imbalance}
+                               : RebalancePolicy{0, 0.0});
       sim.set_exchange(exchange.get());
     }
     if (!cfg.initial.empty()) {
@@ -228,6 +232,8 @@ int run_command(const RunOptions& opt) {
         {"particles_initial", n0},
         {"particles_final", n_final},
         {"ranks", ranks},
+        {"rebalances", exchange ? exchange->balance_log().size() : 0},
+        {"slab_imbalance", exchange ? exchange->imbalance() : 1.0},
         {"steps", c.step},
         {"timestep_s", cfg.sim.dt},
         {"simulated_time_s", c.time},
@@ -245,6 +251,8 @@ int run_command(const RunOptions& opt) {
         {"final_dump", cfg.final_dump},
     };
     if (root) write_json_atomic((out / "summary.json").string(), j);
+    if (!quiet && exchange)
+      for (const std::string& line : exchange->balance_log()) std::printf("sid: %s\n", line.c_str());
     if (!quiet)
       std::printf("sid: done in %.2f s (%.3g M particle-steps/s); results in %s\n", wall,
                   wall > 0 ? particle_steps / wall / 1e6 : 0.0, out.string().c_str());

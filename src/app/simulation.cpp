@@ -108,7 +108,10 @@ void Simulation::rebuild() {
         p -= d.length(a);
     }
   // Particles that crossed a slab face go to their new owner with every history that involves them.
-  if (ex_) ex_->migrate(store_, nl_.saved(), movers_.histories());
+  if (ex_) {
+    ex_->maybe_rebalance(store_, c_.step);
+    ex_->migrate(store_, nl_.saved(), movers_.histories());
+  }
   check_lost();
   // Grid over the box plus one interaction range on every side; the top follows the highest particle.
   Vec3 lo = d.lo - Vec3::Constant(range_), hi = d.hi + Vec3::Constant(range_);

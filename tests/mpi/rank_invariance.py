@@ -2,18 +2,23 @@
 """Rank-count invariance (issue 3): the ~2k-particle dense bed with gravity, walls, a frozen floor raft and
 frozen movers driven along it (plus launched piston grains) run for 2000 steps on NP ranks must end in a
 final state identical bit for bit to the 1-rank run.
-usage: rank_invariance.py SID BED WORKDIR NP   (NP = 1 makes the reference)"""
+With CASE = rebalance the bed fills only the left half of a box twice as long, so the uniform slabs start
+badly unbalanced and the load balancer moves the faces at the first rebuild (particles then migrate several
+slabs at once).
+usage: rank_invariance.py SID BED WORKDIR NP [CASE]   (NP = 1 makes the reference)"""
 import filecmp
 import os
 import subprocess
 import sys
 
 SID, BED, WORK, NP = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], int(sys.argv[4])
+CASE = sys.argv[5] if len(sys.argv) > 5 else "channel"
+BOX = "length = 0.0714286\nwidth = 0.02\nheight = 0.25\n" if CASE == "rebalance" else ""
 os.makedirs(WORK, exist_ok=True)
 cfg = os.path.join(WORK, "invariance.toml")
 with open(cfg, "w") as f:
     f.write(f"""[domain]
-walls = ["xlo", "xhi", "zlo"]
+{BOX}walls = ["xlo", "xhi", "zlo"]
 gravity = 1.625
 [[species]]
 name = "base"
@@ -34,7 +39,11 @@ velocity = [6.0, 0.5, 1.0]
 """)
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 out = os.path.join(WORK, f"np{NP}")
-subprocess.run(["mpirun", "-np", str(NP), "--oversubscribe", SID, "run", cfg, "-o", out, "-q"], env=env, check=True)
+r = subprocess.run(["mpirun", "-np", str(NP), "--oversubscribe", SID, "run", cfg, "-o", out], env=env, check=True,
+                   capture_output=True, text=True)
+print("\n".join(l for l in r.stdout.splitlines() if "rebalanced" in l))
+if CASE == "rebalance" and NP > 1 and "rebalanced" not in r.stdout:
+    sys.exit("the load balancer did not move the slab faces")
 if NP == 1:
     print("reference written:", out)
     sys.exit(0)
