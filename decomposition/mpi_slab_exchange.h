@@ -30,6 +30,9 @@ class MpiSlabExchange final : public DomainExchange {
   void set_policy(const RebalancePolicy& p) { policy_ = p; }
   const std::vector<std::string>& balance_log() const { return log_; }
   double imbalance() const { return imbalance_; }
+  // Halo ghosts received from the two neighbor slabs at the last rebuild (each refreshed every step with
+  // 9 doubles = 72 bytes).
+  std::size_t halo_ghosts() const { return ghosts_from_left_ + ghosts_from_right_; }
   const SlabDecomposition& slabs() const { return slabs_; }
 
  private:

@@ -173,6 +173,8 @@ int run_command(const RunOptions& opt) {
       const EnergyReport e = global_energy();
       const auto& c = sim.counters();
       const std::int64_t contacts = global_count(static_cast<std::int64_t>(c.last.contacts));
+    const std::int64_t halo = exchange ? global_count(static_cast<std::int64_t>(exchange->halo_ghosts())) : 0;
+    const double halo_max = exchange ? exchange->max_all(static_cast<double>(exchange->halo_ghosts())) : 0.0;
       if (!root) return;
       thermo << c.step << "," << c.time << "," << e.kinetic_translational << "," << e.kinetic_rotational
              << "," << e.elastic << "," << contacts << "," << e.max_overlap_ratio << "," << c.rebuilds
@@ -226,6 +228,8 @@ int run_command(const RunOptions& opt) {
     const std::int64_t lost = global_count(static_cast<std::int64_t>(c.lost));
     const std::int64_t movers_removed = global_count(static_cast<std::int64_t>(c.movers_removed));
     const std::int64_t contacts = global_count(static_cast<std::int64_t>(c.last.contacts));
+    const std::int64_t halo = exchange ? global_count(static_cast<std::int64_t>(exchange->halo_ghosts())) : 0;
+    const double halo_max = exchange ? exchange->max_all(static_cast<double>(exchange->halo_ghosts())) : 0.0;
     nlohmann::json j = {
         {"sid_version", "0.1.0"},
         {"config", fs::absolute(opt.config).string()},
@@ -234,6 +238,9 @@ int run_command(const RunOptions& opt) {
         {"ranks", ranks},
         {"rebalances", exchange ? exchange->balance_log().size() : 0},
         {"slab_imbalance", exchange ? exchange->imbalance() : 1.0},
+        {"halo_ghosts_total", halo},
+        {"halo_ghosts_max_per_rank", halo_max},
+        {"halo_bytes_per_step_max_per_rank", 72.0 * halo_max},
         {"steps", c.step},
         {"timestep_s", cfg.sim.dt},
         {"simulated_time_s", c.time},

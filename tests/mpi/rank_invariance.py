@@ -13,7 +13,9 @@ import sys
 
 SID, BED, WORK, NP = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], int(sys.argv[4])
 CASE = sys.argv[5] if len(sys.argv) > 5 else "channel"
-BOX = "length = 0.0714286\nwidth = 0.02\nheight = 0.25\n" if CASE == "rebalance" else ""
+BOX = "length = 0.0714286\nwidth = 0.02\nheight = 0.25\n" if CASE in ("rebalance", "empty") else ""
+# CASE = empty: the same half-filled box with rebalancing off, so the right-hand ranks own no particle at all.
+RUN = "rebalance_every = 0\n" if CASE == "empty" else ""
 os.makedirs(WORK, exist_ok=True)
 cfg = os.path.join(WORK, "invariance.toml")
 with open(cfg, "w") as f:
@@ -30,7 +32,7 @@ timestep = 1e-6
 steps = 2000
 skin = 0.000625
 lost_particles = "delete"
-[[set]]
+{RUN}[[set]]
 region = [-1, 1, -1, 1, -1, 0.002]
 frozen = true
 [[set]]

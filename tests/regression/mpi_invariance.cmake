@@ -2,7 +2,7 @@
 find_program(MPIRUN_EXE mpirun)
 if(MPIRUN_EXE)
   set(_inv ${CMAKE_CURRENT_SOURCE_DIR}/mpi/rank_invariance.py)
-  foreach(case channel rebalance)
+  foreach(case channel rebalance empty)
     foreach(np 1 2 3 4)
       set(_name mpi.${case}.np${np})
       add_test(NAME ${_name}
