@@ -27,9 +27,8 @@ void ParticleStore::reserve(std::size_t n) {
   img.reserve(n);
 }
 
-std::size_t ParticleStore::add_owned(std::int64_t gid, int sp, double rad, double m, const Vec3& pos,
-                                     const Vec3& vel, const Vec3& omega, std::uint8_t flag) {
-  if (size() != n_owned_) throw std::logic_error("add_owned with ghosts present");
+void ParticleStore::append(std::int64_t gid, int sp, std::uint8_t flag, double rad, double m, const Vec3& pos,
+                           const Vec3& vel, const Vec3& omega, std::int32_t source, const ImageCode& image) {
   id.push_back(gid);
   species.push_back(sp);
   flags.push_back(flag);
@@ -41,45 +40,33 @@ std::size_t ParticleStore::add_owned(std::int64_t gid, int sp, double rad, doubl
   f.push_back(Vec3::Zero());
   t.push_back(Vec3::Zero());
   x_at_build.push_back(pos);
-  image_of.push_back(-1);
-  img.push_back(ImageCode{});
+  image_of.push_back(source);
+  img.push_back(image);
+}
+
+std::size_t ParticleStore::add_owned(std::int64_t gid, int sp, double rad, double m, const Vec3& pos,
+                                     const Vec3& vel, const Vec3& omega, std::uint8_t flag) {
+  if (size() != n_owned_) throw std::logic_error("add_owned with ghosts present");
+  append(gid, sp, flag, rad, m, pos, vel, omega, -1, ImageCode{});
   wall_history.resize(wall_history.size() + n_walls);
   wall_touch.push_back(0);
   return n_owned_++;
 }
 
 std::size_t ParticleStore::add_ghost(std::size_t src, const ImageCode& image) {
-  id.push_back(id[src]);
-  species.push_back(species[src]);
-  flags.push_back(flags[src]);
-  radius.push_back(radius[src]);
-  mass.push_back(mass[src]);
-  x.push_back(x[src]);
-  v.push_back(v[src]);
-  w.push_back(w[src]);
-  img.push_back(image);
-  f.push_back(Vec3::Zero());
-  t.push_back(Vec3::Zero());
-  x_at_build.push_back(x.back());
-  image_of.push_back(static_cast<std::int32_t>(src));
+  // Copies first: append() may reallocate the vectors that src's values live in.
+  const std::int64_t gid = id[src];
+  const int sp = species[src];
+  const std::uint8_t fl = flags[src];
+  const double rad = radius[src], m = mass[src];
+  const Vec3 pos = x[src], vel = v[src], omega = w[src];
+  append(gid, sp, fl, rad, m, pos, vel, omega, static_cast<std::int32_t>(src), image);
   return size() - 1;
 }
 
 std::size_t ParticleStore::add_remote_ghost(std::int64_t gid, int sp, std::uint8_t flag, double rad, double m,
                                             const Vec3& pos, const Vec3& vel, const Vec3& omega) {
-  id.push_back(gid);
-  species.push_back(sp);
-  flags.push_back(flag);
-  radius.push_back(rad);
-  mass.push_back(m);
-  x.push_back(pos);
-  v.push_back(vel);
-  w.push_back(omega);
-  f.push_back(Vec3::Zero());
-  t.push_back(Vec3::Zero());
-  x_at_build.push_back(pos);
-  image_of.push_back(-1);
-  img.push_back(ImageCode{});
+  append(gid, sp, flag, rad, m, pos, vel, omega, -1, ImageCode{});
   return size() - 1;
 }
 
