@@ -173,8 +173,6 @@ int run_command(const RunOptions& opt) {
       const EnergyReport e = global_energy();
       const auto& c = sim.counters();
       const std::int64_t contacts = global_count(static_cast<std::int64_t>(c.last.contacts));
-    const std::int64_t halo = exchange ? global_count(static_cast<std::int64_t>(exchange->halo_ghosts())) : 0;
-    const double halo_max = exchange ? exchange->max_all(static_cast<double>(exchange->halo_ghosts())) : 0.0;
       if (!root) return;
       thermo << c.step << "," << c.time << "," << e.kinetic_translational << "," << e.kinetic_rotational
              << "," << e.elastic << "," << contacts << "," << e.max_overlap_ratio << "," << c.rebuilds

@@ -93,7 +93,8 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
               for (int dz = -1; dz <= 1; ++dz)
                 if (cz + dz >= 0 && cz + dz < D2)
                   ncell[m++] = c0 + static_cast<std::int64_t>(D1) * D2 + static_cast<std::int64_t>(dy) * D2 + dz;
-        std::sort(ncell, ncell + m);  // ascending key order of the partners
+        for (int p = 1; p < m; ++p)  // ascending key order of the partners (insertion sort: m <= 13)
+          for (int q = p; q > 0 && ncell[q] < ncell[q - 1]; --q) std::swap(ncell[q], ncell[q - 1]);
         for (std::int32_t r = cell_start[c0]; r < cell_start[c0 + 1]; ++r) {
           const Binned& A = bp[r];
           auto scan = [&](std::int32_t q0, std::int32_t q1) {
