@@ -62,6 +62,6 @@ ax[1].legend()
 fig.tight_layout()
 fig.savefig(png, dpi=120)
 print(f"steady peak force F_m/F_p = {F_m / F_p:.4f} (LIGGGHTS 0.9982), max particle speed v_m/v0 = "
-      f"{vx[:, 5:25].max() / v0:.3f} (LIGGGHTS 0.682)")
+      f"{vx[:, 9:25].max() / v0:.3f} (particles 10-25, past the launch transient; LIGGGHTS 0.682)")
 print(f"wave speed {Vs_fit:.3f} m/s; Nesterenko long-wave {Vs_theory:.3f} m/s; LIGGGHTS 14.953 m/s")
 print(f"plot: {png}")
