@@ -34,6 +34,7 @@ a = ap.parse_args()
 bed = os.path.abspath(a.bed)
 if not os.path.exists(bed):
     sys.exit(f"bed not found: {bed} (pass --bed; ../shared/bench/beds has the 10k and 100k settled beds)")
+a.out = os.path.abspath(a.out)
 os.makedirs(a.out, exist_ok=True)
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 mpirun = ["mpirun", "-np", str(a.np), "--oversubscribe", "--bind-to", "none"]
