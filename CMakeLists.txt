@@ -78,12 +78,21 @@ add_library(sid_theory STATIC
 )
 target_include_directories(sid_theory PUBLIC ${CMAKE_SOURCE_DIR}/src)
 
+# Parallel HDF5 (Debian libhdf5-openmpi-dev) for H5MD snapshots.
+set(HDF5_PREFER_PARALLEL ON)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "sid needs parallel HDF5 (Debian: libhdf5-openmpi-dev)")
+endif()
+
 # The MPI seam: slab exchange and parallel output.
 add_library(sid_parallel STATIC
   decomposition/mpi_slab_exchange.cpp
   io/parallel_output.cpp
+  io/h5md_snapshot.cpp
 )
-target_link_libraries(sid_parallel PUBLIC sid_decomposition sid_io sid_engine MPI::MPI_CXX)
+target_include_directories(sid_parallel PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(sid_parallel PUBLIC sid_decomposition sid_io sid_engine MPI::MPI_CXX ${HDF5_C_LIBRARIES})
 
 add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})

@@ -333,6 +333,10 @@ RunConfig load_config(const std::string& path) {
       else
         r.fail("lost_particles", "must be \"error\" or \"delete\"");
     }
+    if (auto se = r.integer("snapshot_every")) {
+      if (*se < 0) r.fail("snapshot_every", "must be >= 0");
+      c.snapshot_every = static_cast<std::uint64_t>(*se);
+    }
     if (auto de = r.integer("dump_every")) {
       if (*de < 0) r.fail("dump_every", "must be >= 0");
       c.dump_every = static_cast<std::uint64_t>(*de);
@@ -476,6 +480,7 @@ std::string config_echo(const RunConfig& c) {
                   {"rebalance_every", static_cast<std::int64_t>(c.rebalance_every)},
                   {"rebalance_imbalance", c.rebalance_imbalance},
                   {"dump_every", static_cast<std::int64_t>(c.dump_every)},
+                  {"snapshot_every", static_cast<std::int64_t>(c.snapshot_every)},
                   {"progress_seconds", c.progress_seconds}};
   if (!c.initial.empty()) run.insert("initial", std::filesystem::absolute(c.initial).string());
   // Automatic values are echoed only once they are known (run_command fills them in).

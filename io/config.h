@@ -40,6 +40,7 @@ struct RunConfig {
   double impact_speed = 0;         // 0 = automatic
   std::uint64_t thermo_every = 0;  // 0 = steps / 100
   std::uint64_t dump_every = 0;    // 0 = no trajectory
+  std::uint64_t snapshot_every = 0;  // 0 = no H5MD snapshots
   int rebalance_every = 50;        // rebuilds between load-balance checks (0 = never)
   double rebalance_imbalance = 1.2;
   double progress_seconds = 5.0;

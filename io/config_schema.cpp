@@ -44,6 +44,9 @@ const std::vector<SchemaEntry>& config_schema() {
       {"run", "final_dump", "string", "-", "final.dump", "LIGGGHTS-style text dump of the final state"},
       {"run", "dump_every", "integer", "steps", "0 (off)",
        "write a frame of trajectory.dump (LIGGGHTS text dump, OVITO-readable) every N steps"},
+      {"run", "snapshot_every", "integer", "steps", "0 (off)",
+       "write an H5MD 1.1 snapshot (parallel HDF5) + XDMF sidecar to snapshots/ every N steps, and at the "
+       "end"},
       {"run", "impact_speed", "float", "m/s", "max(max |v| after [[set]], sqrt(2 g height))",
        "speed at which the time-step check evaluates the Hertz contact time"},
       {"run", "lost_particles", "string", "-", "error",

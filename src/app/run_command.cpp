@@ -16,6 +16,7 @@
 #include "app/simulation.h"
 #include "decomposition/mpi_slab_exchange.h"
 #include "io/config.h"
+#include "io/h5md_snapshot.h"
 #include "io/liggghts_data.h"
 #include "io/liggghts_dump.h"
 #include "io/parallel_output.h"
@@ -160,6 +161,15 @@ int run_command(const RunOptions& opt) {
       return exchange ? reduce_energy(e, comm) : e;
     };
     auto global_count = [&](std::int64_t v) { return exchange ? exchange->sum_all(v) : v; };
+    const std::string config_text = config_echo(cfg);
+    auto snapshot = [&] {
+      if (root) fs::create_directories(out / "snapshots");
+      MPI_Barrier(comm);
+      char name[64];
+      std::snprintf(name, sizeof name, "step_%09llu.h5",
+                    static_cast<unsigned long long>(sim.counters().step));
+      write_h5md_snapshot((out / "snapshots" / name).string(), sim, comm, config_text);
+    };
     auto global_frame = [&] { return exchange ? gather_frame(dump_frame(sim), comm) : dump_frame(sim); };
 
     sim.setup();
@@ -201,6 +211,7 @@ int run_command(const RunOptions& opt) {
       sim.step();
       particle_steps += static_cast<double>(n0);
       if (sim.counters().step % cfg.thermo_every == 0) write_thermo();
+      if (cfg.snapshot_every > 0 && sim.counters().step % cfg.snapshot_every == 0) snapshot();
       if (cfg.dump_every > 0 && sim.counters().step % cfg.dump_every == 0) {
         const DumpFrame fr = global_frame();
         if (traj) append_dump(traj, fr);
@@ -218,6 +229,7 @@ int run_command(const RunOptions& opt) {
     }
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     if (traj && std::fclose(traj) != 0) throw std::runtime_error("trajectory.dump: write failed");
+    if (cfg.snapshot_every > 0 && sim.counters().step % cfg.snapshot_every != 0) snapshot();
     const DumpFrame final_frame = global_frame();
     if (root) write_dump((out / cfg.final_dump).string(), final_frame);
     const EnergyReport e = global_energy();
