@@ -40,7 +40,8 @@ const std::vector<SchemaEntry>& config_schema() {
       {"run", "skin", "float", "m", "max radius / 2",
        "Verlet skin; lists are rebuilt after a move of skin/2"},
       {"run", "initial", "string", "-", "none ([generate] then)",
-       "LIGGGHTS read_data file (atom_style granular), relative to this file"},
+       "LIGGGHTS read_data file (atom_style granular) or a text dump with id type x y z radius (density from "
+       "[[species]]), relative to this file"},
       {"run", "final_dump", "string", "-", "final.dump", "LIGGGHTS-style text dump of the final state"},
       {"run", "dump_every", "integer", "steps", "0 (off)",
        "write a frame of trajectory.dump (LIGGGHTS text dump, OVITO-readable) every N steps"},

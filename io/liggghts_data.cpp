@@ -1,5 +1,7 @@
 #include "io/liggghts_data.h"
 
+#include "io/liggghts_dump.h"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -116,6 +118,34 @@ void write_liggghts_data(const std::string& path, const DataFile& d, const std::
                  a.v[1], a.v[2], a.w[0], a.w[1], a.w[2]);
   if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0)
     throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace sid
+
+namespace sid {
+
+bool is_liggghts_dump(const std::string& path) {
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  return first.rfind("ITEM: TIMESTEP", 0) == 0;
+}
+
+DataFile read_liggghts_dump_as_bed(const std::string& path, const std::vector<double>& density_of_type) {
+  const DumpFrame fr = read_dump(path);
+  DataFile d;
+  d.lo = fr.lo;
+  d.hi = fr.hi;
+  d.atom_types = static_cast<int>(density_of_type.size());
+  for (const DumpAtom& a : fr.atoms) {
+    if (a.type < 1 || a.type > d.atom_types)
+      throw std::runtime_error(path + ": atom " + std::to_string(a.id) + " has type " + std::to_string(a.type) +
+                               " but only " + std::to_string(d.atom_types) + " [[species]] are defined");
+    if (!(a.radius > 0)) throw std::runtime_error(path + ": the dump needs a positive radius column");
+    d.atoms.push_back({a.id, a.type, 2.0 * a.radius, density_of_type[a.type - 1], a.x, a.v, a.w});
+  }
+  if (d.atoms.empty()) throw std::runtime_error(path + ": dump has no atoms");
+  return d;
 }
 
 }  // namespace sid

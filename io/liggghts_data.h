@@ -25,6 +25,11 @@ struct DataFile {
 
 // Throws std::runtime_error naming the file and line on any malformed content.
 DataFile read_liggghts_data(const std::string& path);
+// A LIGGGHTS/LAMMPS text dump (first frame) as a bed: needs columns id type x y z radius (velocities and
+// omegas when present); density per type from `density_of_type` (dumps do not carry it).
+DataFile read_liggghts_dump_as_bed(const std::string& path, const std::vector<double>& density_of_type);
+// Whether `path` starts like a text dump ("ITEM: TIMESTEP").
+bool is_liggghts_dump(const std::string& path);
 void write_liggghts_data(const std::string& path, const DataFile& data, const std::string& title);
 
 }  // namespace sid

@@ -69,7 +69,13 @@ int run_command(const RunOptions& opt) {
     DataFile data;
     if (!cfg.initial.empty()) {
       try {
-        data = read_liggghts_data(cfg.initial);
+        if (is_liggghts_dump(cfg.initial)) {  // a user's existing bed as a LIGGGHTS dump
+          std::vector<double> rho;
+          for (const Species& sp : cfg.species) rho.push_back(sp.density);
+          data = read_liggghts_dump_as_bed(cfg.initial, rho);
+        } else {
+          data = read_liggghts_data(cfg.initial);
+        }
       } catch (const std::runtime_error& e) {
         throw ConfigError(e.what());  // bad input: exit code 2 like a bad config
       }

@@ -64,6 +64,29 @@ if r.returncode == 0:
     echo = sid("run", "gas/config.toml", "-o", "gas_echo", "-q")
     check(echo.returncode == 0, "the echoed config.toml runs again")
 
+# A LIGGGHTS-style dump as the initial bed: restarting from gas/final.dump reproduces its state and forces.
+RESTART = """[domain]
+walls = ["xlo", "xhi", "zlo"]
+[[species]]
+name = "base"
+[interaction]
+restitution = 0.8
+[run]
+initial = "gas/final.dump"
+steps = 0
+"""
+r = sid("run", "from_dump.toml", "-o", "from_dump", "-q", cfg_text=RESTART, name="from_dump.toml")
+
+
+def state(path):  # id type x y z vx vy vz omegax omegay omegaz radius (forces depend on contact history)
+    rows = [l.split() for l in open(path).read().split("\n")[9:] if l.strip()]
+    return [r[:8] + r[11:15] for r in rows]
+
+
+same = r.returncode == 0 and state(os.path.join(WORK, "from_dump", "final.dump")) == state(
+    os.path.join(WORK, "gas", "final.dump"))
+check(same, f"a dump as initial bed reproduces ids, types, positions, velocities, spins, radii ({r.stderr.strip()[:120]})")
+
 bad = GAS.replace("seed = 7", "seed = 7\nsede = 8")
 r = sid("run", "bad.toml", cfg_text=bad, name="bad.toml")
 check(r.returncode == 2 and "bad.toml:14" in r.stderr and "sede" in r.stderr, f"unknown key: exit 2, file:line:key ({r.stderr.strip()})")
