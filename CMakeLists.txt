@@ -60,6 +60,7 @@ add_library(sid_io STATIC
   io/liggghts_data.cpp
   io/liggghts_dump.cpp
   io/summary.cpp
+  io/liggghts_export.cpp
 )
 target_link_libraries(sid_io PUBLIC sid_engine tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 

@@ -1,12 +1,12 @@
 #include "io/liggghts_data.h"
 
-#include "io/liggghts_dump.h"
-
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "io/liggghts_dump.h"
 
 namespace sid {
 
@@ -139,8 +139,9 @@ DataFile read_liggghts_dump_as_bed(const std::string& path, const std::vector<do
   d.atom_types = static_cast<int>(density_of_type.size());
   for (const DumpAtom& a : fr.atoms) {
     if (a.type < 1 || a.type > d.atom_types)
-      throw std::runtime_error(path + ": atom " + std::to_string(a.id) + " has type " + std::to_string(a.type) +
-                               " but only " + std::to_string(d.atom_types) + " [[species]] are defined");
+      throw std::runtime_error(path + ": atom " + std::to_string(a.id) + " has type " +
+                               std::to_string(a.type) + " but only " + std::to_string(d.atom_types) +
+                               " [[species]] are defined");
     if (!(a.radius > 0)) throw std::runtime_error(path + ": the dump needs a positive radius column");
     d.atoms.push_back({a.id, a.type, 2.0 * a.radius, density_of_type[a.type - 1], a.x, a.v, a.w});
   }

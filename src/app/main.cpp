@@ -25,6 +25,13 @@ int main(int argc, char** argv) {
   CLI::App* schema =
       app.add_subcommand("schema", "print every configuration key with unit, default and meaning");
 
+  sid::RunOptions eo;
+  CLI::App* exp = app.add_subcommand(
+      "export-liggghts",
+      "write the initial state of a config as a LIGGGHTS data file + input deck (same bed)");
+  exp->add_option("config", eo.config, "configuration file")->required()->check(CLI::ExistingFile);
+  exp->add_option("-o,--output", eo.export_liggghts, "output directory")->required();
+
   sid::PredictOptions po;
   CLI::App* predict = sid::add_predict_subcommand(app, po);
 
@@ -40,6 +47,8 @@ int main(int argc, char** argv) {
     std::cout << sid::schema_text();
   } else if (*predict) {
     rc = sid::predict_command(po);
+  } else if (*exp) {
+    rc = sid::run_command(eo);
   } else if (*run) {
     rc = sid::run_command(ro);
   }

@@ -19,6 +19,7 @@
 #include "io/h5md_snapshot.h"
 #include "io/liggghts_data.h"
 #include "io/liggghts_dump.h"
+#include "io/liggghts_export.h"
 #include "io/parallel_output.h"
 #include "io/summary.h"
 
@@ -146,6 +147,14 @@ int run_command(const RunOptions& opt) {
         if (op.omega) s.w[i] = *op.omega;
         if (op.frozen) s.flags[i] = *op.frozen ? (s.flags[i] | kFrozen) : (s.flags[i] & ~kFrozen);
       }
+    if (!opt.export_liggghts.empty()) {
+      if (ranks > 1) throw ConfigError("sid export-liggghts runs on one rank");
+      export_liggghts(opt.export_liggghts, cfg, sim);
+      if (!quiet)
+        std::printf("sid: wrote %s/bed.data and %s/in.sid (run: cd %s && liggghts -in in.sid)\n",
+                    opt.export_liggghts.c_str(), opt.export_liggghts.c_str(), opt.export_liggghts.c_str());
+      return 0;
+    }
     // Time-step check at the impact speed.
     double speed = cfg.impact_speed;
     if (speed <= 0) {

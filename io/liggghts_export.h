@@ -1,0 +1,15 @@
+#pragma once
+// `sid export-liggghts`: the initial state of a sid run as a LIGGGHTS data file plus an input deck with the
+// same material, walls, gravity, time step, skin and freeze group, so the identical bed runs in LIGGGHTS 3.8.
+#include <string>
+
+#include "app/simulation.h"
+#include "io/config.h"
+
+namespace sid {
+
+// Writes DIR/bed.data and DIR/in.sid (run it with `liggghts -in in.sid` from DIR; it ends with `run 0`
+// and a full-precision dump of the step-0 forces, dump0.txt, for comparison with `sid run` at 0 steps).
+void export_liggghts(const std::string& dir, const RunConfig& cfg, const Simulation& sim);
+
+}  // namespace sid
