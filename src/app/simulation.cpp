@@ -135,19 +135,13 @@ void Simulation::rebuild() {
   movers_.index(store_);
   wall_cand_ = wall_candidates(store_, walls_, settings_.skin);
   max_drift2_ = 0;
+  mover_left_box_ = false;
   for (std::size_t i = 0; i < store_.size(); ++i) store_.x_at_build[i] = store_.x[i];
   ++c_.rebuilds;
 }
 
 bool Simulation::needs_rebuild() const {
-  bool local = max_drift2_ > 0.25 * settings_.skin * settings_.skin;
-  // Movers are checked against the box every step so that none travels far outside it.
-  const Domain& d = settings_.domain;
-  for (std::size_t i = 0; i < store_.n_owned() && !local; ++i) {
-    if (!store_.mover(i)) continue;
-    for (int a = 0; a < 3; ++a)
-      if (!d.periodic[a] && (store_.x[i][a] < d.lo[a] || (store_.x[i][a] > d.hi[a] && a != 2))) local = true;
-  }
+  const bool local = max_drift2_ > 0.25 * settings_.skin * settings_.skin || mover_left_box_;
   return ex_ ? ex_->any(local) : local;  // a global decision: every rank rebuilds at the same step
 }
 
@@ -167,7 +161,9 @@ void Simulation::step() {
   const double dt = settings_.dt, dtf = 0.5 * dt;
   const std::size_t n = store_.n_owned();
   const bool count_movers = settings_.movers_trigger_rebuild;
+  const Domain& d = settings_.domain;
   double drift2 = 0;
+  bool mover_out = false;
   for (std::size_t i = 0; i < n; ++i) {
     const double dtfm = dtf / store_.mass[i];
     store_.v[i] += dtfm * store_.f[i];
@@ -176,9 +172,16 @@ void Simulation::step() {
     store_.w[i] += dtir * store_.t[i];
     // Skin criterion in the same pass; movers only count in the LIGGGHTS-compatible schedule.
     const double d2 = (store_.x[i] - store_.x_at_build[i]).squaredNorm();
-    if ((count_movers || !store_.mover(i)) && d2 > drift2) drift2 = d2;
+    const bool mover = store_.mover(i);
+    if ((count_movers || !mover) && d2 > drift2) drift2 = d2;
+    // Movers skip the skin criterion, so they are checked against the box instead (the top is open).
+    if (mover)
+      for (int a = 0; a < 3; ++a)
+        if (!d.periodic[a] && (store_.x[i][a] < d.lo[a] || (store_.x[i][a] > d.hi[a] && a != 2)))
+          mover_out = true;
   }
   max_drift2_ = drift2;
+  mover_left_box_ = mover_out;
   if (needs_rebuild()) {
     rebuild();
   } else {

@@ -95,7 +95,8 @@ class Simulation {
   NeighborList nl_;
   MoverContacts movers_;
   WallCandidates wall_cand_;
-  double max_drift2_ = 0;  // largest squared displacement since the last build, from the drift loop
+  double max_drift2_ = 0;        // largest squared displacement since the last build, from the drift loop
+  bool mover_left_box_ = false;  // a kinematic mover crossed a bounded face during the last drift
   StepCounters c_;
   DomainExchange* ex_ = nullptr;
   double range_ = 0;  // pair cutoff + skin
