@@ -11,6 +11,9 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from sidtest import ENV, base_config, impact_sets  # noqa: E402
+
 SID, BED, WORK, NP = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], int(sys.argv[4])
 CASE = sys.argv[5] if len(sys.argv) > 5 else "channel"
 BOX = "length = 0.0714286\nwidth = 0.02\nheight = 0.25\n" if CASE in ("rebalance", "empty") else ""
@@ -19,27 +22,9 @@ RUN = "rebalance_every = 0\n" if CASE == "empty" else ""
 os.makedirs(WORK, exist_ok=True)
 cfg = os.path.join(WORK, "invariance.toml")
 with open(cfg, "w") as f:
-    f.write(f"""[domain]
-{BOX}walls = ["xlo", "xhi", "zlo"]
-gravity = 1.625
-[[species]]
-name = "base"
-[interaction]
-restitution = 0.55
-[run]
-initial = "{BED}"
-timestep = 1e-6
-steps = 2000
-skin = 0.000625
-lost_particles = "delete"
-{RUN}[[set]]
-region = [-1, 1, -1, 1, -1, 0.002]
-frozen = true
-[[set]]
-region = [-1, 0.0025, -1, 1, -1, 1]
-velocity = [6.0, 0.5, 1.0]
-""")
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    f.write(base_config(BED, 2000, domain=BOX, run="lost_particles = \"delete\"\n" + RUN) +
+            impact_sets((6.0, 0.5, 1.0)))
+env = ENV
 out = os.path.join(WORK, f"np{NP}")
 r = subprocess.run(["mpirun", "-np", str(NP), "--oversubscribe", SID, "run", cfg, "-o", out], env=env, check=True,
                    capture_output=True, text=True)

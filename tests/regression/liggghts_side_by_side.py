@@ -12,6 +12,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from sidtest import ENV, base_config, impact_sets, max_relative_force_difference, read_dump  # noqa: E402
+
 SID, BED, WORK = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
 R = 1.25e-3
 STEPS = int(os.environ.get("SIDE_STEPS", "1000"))
@@ -59,43 +62,11 @@ region piston block INF 0.0025 INF INF INF INF units box
 group piston region piston
 fix freezer floor freeze
 velocity piston set 1.0 0 0 units box"""
-SID_TOML = f"""[domain]
-walls = ["xlo", "xhi", "zlo"]
-gravity = 1.625
-[[species]]
-name = "base"
-[interaction]
-restitution = 0.55
-[run]
-initial = "{BED}"
-timestep = 1e-6
-steps = %STEPS%
-skin = 0.000625
-lost_particles = "delete"
-movers_trigger_rebuild = true
-"""
-IMPACT_TOML = """[[set]]
-region = [-1, 1, -1, 1, -1, 0.002]
-frozen = true
-[[set]]
-region = [-1, 0.0025, -1, 1, -1, 1]
-velocity = [1.0, 0, 0]
-"""
-
-
-def read_dump(path):
-    lines = open(path).read().split("\n")
-    i = [k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][0]
-    a = np.array([[float(x) for x in l.split()] for l in lines[i + 1:] if l.strip()])
-    return a[np.argsort(a[:, 0])]
-
-
 def run_liggghts(d, impact):
     os.makedirs(d, exist_ok=True)
     with open(os.path.join(d, "in.side"), "w") as f:
         f.write(DECK.replace("%IMPACT%", IMPACT_DECK if impact else ""))
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    subprocess.run(["liggghts", "-in", "in.side", "-log", "log.liggghts", "-screen", "none"], cwd=d, env=env,
+    subprocess.run(["liggghts", "-in", "in.side", "-log", "log.liggghts", "-screen", "none"], cwd=d, env=ENV,
                    check=True)
     return read_dump(os.path.join(d, "dump0.txt")), read_dump(os.path.join(d, "dumpN.txt"))
 
@@ -104,19 +75,18 @@ def run_sid(d, impact, steps):
     os.makedirs(d, exist_ok=True)
     cfg = os.path.join(d, f"side{steps}.toml")
     with open(cfg, "w") as f:
-        f.write(SID_TOML.replace("%STEPS%", str(steps)) + (IMPACT_TOML if impact else ""))
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+        # LIGGGHTS' rebuild schedule, so that stale histories expire at the same steps (liggghts-semantics.md).
+        f.write(base_config(BED, steps, run='lost_particles = "delete"\nmovers_trigger_rebuild = true\n') +
+                (impact_sets((1.0, 0, 0)) if impact else ""))
     out = os.path.join(d, f"sid{steps}")
-    subprocess.run([SID, "run", cfg, "-o", out, "-q"], env=env, check=True)
+    subprocess.run([SID, "run", cfg, "-o", out, "-q"], env=ENV, check=True)
     return read_dump(os.path.join(out, "final.dump"))
 
 
 def compare(name, lig0, ligN, sid0, sidN):
     ok = True
     assert (lig0[:, 0] == sid0[:, 0]).all(), "step-0 ids differ"
-    F, G = lig0[:, 8:11], sid0[:, 8:11]
-    scale = np.maximum(np.linalg.norm(F, axis=1), 1e-3 * np.abs(F).max())  # frozen particles dump F = 0
-    rel = (np.linalg.norm(F - G, axis=1) / scale).max()
+    rel = max_relative_force_difference(lig0, sid0)
     print(f"{name}: step-0 force max relative difference {rel:.3e} (limit 1e-9)")
     ok &= rel < 1e-9
     if ligN.shape != sidN.shape or not (ligN[:, 0] == sidN[:, 0]).all():

@@ -1,0 +1,52 @@
+"""Shared pieces of the scripted tests: the environment for Open MPI as root, the paper's base-material run
+config and piston-impact selection in sid's TOML, a full-precision dump reader and the force comparison used
+against LIGGGHTS."""
+import os
+
+import numpy as np
+
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def base_config(bed, steps, domain="", run=""):
+    """The paper's base material (the authors' decks: e = 0.55), walls xlo xhi zlo, lunar g, dt 1e-6, skin R/2."""
+    return f"""[domain]
+{domain}walls = ["xlo", "xhi", "zlo"]
+gravity = 1.625
+[[species]]
+name = "base"
+[interaction]
+restitution = 0.55
+[run]
+initial = "{bed}"
+timestep = 1e-6
+steps = {steps}
+skin = 0.000625
+{run}"""
+
+
+def impact_sets(velocity):
+    """The authors' in.shock selection: floor raft (centre z < 2 mm) frozen, piston strip x < 2R launched."""
+    return f"""[[set]]
+region = [-1, 1, -1, 1, -1, 0.002]
+frozen = true
+[[set]]
+region = [-1, 0.0025, -1, 1, -1, 1]
+velocity = [{velocity[0]}, {velocity[1]}, {velocity[2]}]
+"""
+
+
+def read_dump(path):
+    """First frame of a LIGGGHTS-style text dump as an array sorted by id (columns as in the file)."""
+    lines = open(path).read().split("\n")
+    i = [k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][0]
+    a = np.array([[float(x) for x in l.split()] for l in lines[i + 1:] if l.strip()])
+    return a[np.argsort(a[:, 0])]
+
+
+def max_relative_force_difference(a, b):
+    """Largest per-particle |F_a - F_b| / |F_a| (columns fx fy fz = 8..10); frozen particles dump F = 0, so
+    the scale has a floor of 1e-3 of the largest force."""
+    F, G = a[:, 8:11], b[:, 8:11]
+    scale = np.maximum(np.linalg.norm(F, axis=1), 1e-3 * np.abs(F).max())
+    return (np.linalg.norm(F - G, axis=1) / scale).max()
