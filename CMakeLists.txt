@@ -36,8 +36,13 @@ add_library(sid_engine STATIC
   src/neighbor/neighbor_list.cpp
   src/physics/force_compute.cpp
   src/app/simulation.cpp
+  src/app/simulation_restart.cpp
   src/app/generators.cpp
   src/app/diagnostics.cpp
+  src/app/channel_fill.cpp
+  src/app/bed_measurements.cpp
+  src/analysis/slice_packing.cpp
+  src/app/prepare_spec.cpp
   decomposition/periodic_images.cpp
 )
 target_include_directories(sid_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
@@ -91,13 +96,27 @@ add_library(sid_parallel STATIC
   decomposition/mpi_slab_exchange.cpp
   io/parallel_output.cpp
   io/h5md_snapshot.cpp
+  io/checkpoint.cpp
 )
 target_include_directories(sid_parallel PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(sid_parallel PUBLIC sid_decomposition sid_io sid_engine MPI::MPI_CXX ${HDF5_C_LIBRARIES})
 
-add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp)
+add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp
+               src/app/prepare_command.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(sid PRIVATE sid_parallel sid_io sid_engine sid_theory MPI::MPI_CXX)
+
+# Voronoi packing (docs/voronoi.md): Voro++ radical cells in their own library, so the engine never needs
+# voro++; the slab-parallel driver (MPI) beside it; `sid packing` in the executable.
+find_path(VORO_INCLUDE_DIR voro++/voro++.hh REQUIRED)
+find_library(VORO_LIB voro++ REQUIRED)
+add_library(sid_analysis STATIC src/analysis/voronoi_packing.cpp)
+target_include_directories(sid_analysis PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR} PRIVATE ${VORO_INCLUDE_DIR})
+target_link_libraries(sid_analysis PUBLIC Eigen3::Eigen PRIVATE ${VORO_LIB})
+add_library(sid_voronoi_parallel STATIC decomposition/voronoi_parallel.cpp)
+target_link_libraries(sid_voronoi_parallel PUBLIC sid_analysis sid_engine MPI::MPI_CXX)
+target_sources(sid PRIVATE src/app/packing_command.cpp)
+target_link_libraries(sid PRIVATE sid_voronoi_parallel)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -196,12 +197,13 @@ RunConfig load_config(const std::string& path) {
   } catch (const std::exception& e) {
     throw ConfigError(path + ": cannot read: " + e.what());
   }
-  const std::set<std::string> known = {"domain", "species", "interaction", "run", "generate", "set"};
+  const std::set<std::string> known = {"domain",   "species", "interaction", "run",
+                                       "generate", "set",     "prepare"};
   for (const auto& [k, v] : root)
     if (!known.count(std::string(k.str())))
       throw ConfigError(where(path, k.source()) + ": " + std::string(k.str()) +
                         ": unknown table or key at top level (tables: domain, species, interaction, run, "
-                        "generate, set)");
+                        "generate, set, prepare)");
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
 
   // [[species]]
@@ -296,11 +298,16 @@ RunConfig load_config(const std::string& path) {
 
   // [run]
   const toml::table* run = sub_table(root, "run", path);
-  if (!run) throw ConfigError(path + ": missing [run] table (at least [run] steps = N)");
+  const bool preparing = root.contains("prepare");
+  const toml::table empty_run;
+  if (!run && !preparing) throw ConfigError(path + ": missing [run] table (at least [run] steps = N)");
+  if (!run) run = &empty_run;
   {
     TableReader r(*run, "run", path);
     auto steps = r.integer("steps");
-    if (!steps) throw ConfigError(where(path, run->source()) + ": [run] steps: missing value (required)");
+    if (!steps && !preparing)
+      throw ConfigError(where(path, run->source()) + ": [run] steps: missing value (required)");
+    if (!steps) steps = 0;
     if (*steps < 0) r.fail("steps", "must be >= 0");
     c.steps = static_cast<std::uint64_t>(*steps);
     c.sim.dt = r.positive("timestep", c.sim.dt);
@@ -315,6 +322,16 @@ RunConfig load_config(const std::string& path) {
       if (p.is_relative()) p = base / p;
       if (!std::filesystem::exists(p)) r.fail("initial", "file not found: " + p.string());
       c.initial = p.string();
+      if (p.extension() == ".h5") c.checkpoint_initial = c.initial;
+    }
+    if (auto ce = r.integer("checkpoint_every")) {
+      if (*ce < 0) r.fail("checkpoint_every", "must be >= 0");
+      c.checkpoint_every = static_cast<std::uint64_t>(*ce);
+    }
+    if (auto ck = r.integer("checkpoint_keep")) {
+      if (*ck < 1)
+        r.fail("checkpoint_keep", "must be >= 1 (the previous checkpoint is what survives a fault)");
+      c.checkpoint_keep = static_cast<int>(*ck);
     }
     if (auto fd = r.string("final_dump")) {
       if (fd->empty() || fd->find('/') != std::string::npos)
@@ -382,9 +399,85 @@ RunConfig load_config(const std::string& path) {
     r.finish();
     c.generate = g;
   }
+  // [prepare]
+  if (const toml::table* t = sub_table(root, "prepare", path)) {
+    TableReader r(*t, "prepare", path);
+    PrepareSpec p;
+    p.preset = r.string("preset").value_or("medium");
+    try {
+      p.fill = preset_recipe(p.preset);
+    } catch (const std::invalid_argument&) {
+      r.fail("preset", "must be loose, medium or compact");
+    }
+    const double base_r = c.species.front().radius;
+    if (auto sz = r.numbers("size_in_radii", 3)) {
+      const char* keys[3] = {"length", "width", "height"};
+      for (int a = 0; a < 3; ++a) {
+        if (!((*sz)[a] > 0)) r.fail("size_in_radii", "must be positive");
+        if (c.box_given[a])
+          r.fail("size_in_radii", std::string("give the size either here or as [domain] ") + keys[a]);
+        d.hi[a] = d.lo[a] + (*sz)[a] * base_r;
+        c.box_given[a] = true;
+      }
+    }
+    for (int a = 0; a < 3; ++a)  // the paper's channel: 1600 R x 16 R x 160 R
+      if (!c.box_given[a]) {
+        d.hi[a] = d.lo[a] + (a == 0 ? 1600.0 : a == 1 ? 16.0 : 160.0) * base_r;
+        c.box_given[a] = true;
+      }
+    if (auto f = r.numbers("fractions", 0)) {
+      if (f->size() != c.species.size())
+        r.fail("fractions",
+               "needs one number fraction per [[species]] (" + std::to_string(c.species.size()) + ")");
+      double sum = 0;
+      for (double v : *f) {
+        if (!(v >= 0)) r.fail("fractions", "must be >= 0");
+        sum += v;
+      }
+      if (!(sum > 0)) r.fail("fractions", "at least one fraction must be positive");
+      for (double v : *f) p.fractions.push_back(v / sum);
+    }
+    p.fill.friction = r.non_negative("fill_friction", p.fill.friction);
+    p.fill.rolling_friction = r.non_negative("fill_rolling_friction", p.fill.rolling_friction);
+    if (auto e = r.number("fill_restitution")) {
+      if (!(*e > 0.05 && *e <= 1.0)) r.fail("fill_restitution", "must lie in (0.05, 1] (LIGGGHTS' range)");
+      p.fill.restitution = *e;
+    }
+    p.fill.rolling_damping = r.non_negative("fill_rolling_damping", p.fill.rolling_damping);
+    p.fill.speed_at_base_radius = r.non_negative("fill_speed_at_base_radius", p.fill.speed_at_base_radius);
+    if (auto ls = r.number("lattice_spacing")) {
+      if (!(*ls >= 1.02)) r.fail("lattice_spacing", "must be >= 1.02 diameters (room for the jitter)");
+      p.lattice_spacing = *ls;
+    }
+    if (auto sd = r.integer("seed")) p.seed = static_cast<std::uint64_t>(*sd);
+    if (auto z = r.integer("zero_every")) {
+      if (*z < 1) r.fail("zero_every", "must be >= 1");
+      p.zero_every = static_cast<std::uint64_t>(*z);
+    }
+    p.settle_max_speed = r.non_negative("settle_max_speed", 0);
+    p.settle_mean_kinetic = r.non_negative("settle_mean_kinetic", 0);
+    if (auto m = r.integer("max_steps")) {
+      if (*m < 1) r.fail("max_steps", "must be >= 1");
+      p.max_steps = static_cast<std::uint64_t>(*m);
+    }
+    p.floor_raft = r.non_negative("floor_raft", 0);
+    if (auto fr = r.string("from")) {
+      std::filesystem::path q(*fr);
+      if (q.is_relative()) q = base / q;
+      if (!std::filesystem::exists(q)) r.fail("from", "file not found: " + q.string());
+      p.from = q.string();
+    }
+    p.shave = r.boolean("shave").value_or(!p.from.empty() ? false : true);
+    r.finish();
+    if (c.generate || !c.initial.empty())
+      throw ConfigError(path +
+                        ": [prepare] builds its own bed: drop [generate] and [run] initial (use "
+                        "[prepare] from = \"bed\" to resettle an existing one)");
+    c.prepare = p;
+  }
   if (c.generate && !c.initial.empty())
     throw ConfigError(path + ": give either [run] initial or [generate], not both");
-  if (!c.generate && c.initial.empty())
+  if (!c.generate && c.initial.empty() && !c.prepare)
     throw ConfigError(path + ": no particles: set [run] initial = \"bed.data\" or add a [generate] table");
   if (c.generate)
     for (int a = 0; a < 3; ++a)
@@ -416,7 +509,7 @@ double hertz_contact_time(double m_eff, double E_eff, double R_eff, double V) {
   return C_H * delta_max / V;
 }
 
-std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r_min, double speed) {
+double min_hertz_contact_time(const MaterialTable& mt, double r_min, int wall_species, double speed) {
   double tau = 1e300;
   const int n = mt.species_count();
   for (int a = 0; a < n; ++a) {
@@ -428,8 +521,13 @@ std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r
       tau = std::min(
           tau, hertz_contact_time(ma * mb / (ma + mb), mt.pair(a, b).E_eff, Ra * Rb / (Ra + Rb), speed));
     }
-    tau = std::min(tau, hertz_contact_time(ma, mt.pair(a, c.sim.wall_species).E_eff, Ra, speed));
+    tau = std::min(tau, hertz_contact_time(ma, mt.pair(a, wall_species).E_eff, Ra, speed));
   }
+  return tau;
+}
+
+std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r_min, double speed) {
+  const double tau = min_hertz_contact_time(mt, r_min, c.sim.wall_species, speed);
   const double ratio = c.sim.dt / tau;
   std::ostringstream o;
   o.precision(4);
@@ -481,6 +579,8 @@ std::string config_echo(const RunConfig& c) {
                   {"rebalance_imbalance", c.rebalance_imbalance},
                   {"dump_every", static_cast<std::int64_t>(c.dump_every)},
                   {"snapshot_every", static_cast<std::int64_t>(c.snapshot_every)},
+                  {"checkpoint_every", static_cast<std::int64_t>(c.checkpoint_every)},
+                  {"checkpoint_keep", static_cast<std::int64_t>(c.checkpoint_keep)},
                   {"progress_seconds", c.progress_seconds}};
   if (!c.initial.empty()) run.insert("initial", std::filesystem::absolute(c.initial).string());
   // Automatic values are echoed only once they are known (run_command fills them in).

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/generators.h"
+#include "app/prepare_spec.h"
 #include "app/simulation.h"
 #include "core/species.h"
 
@@ -35,13 +36,17 @@ struct RunConfig {
   std::uint64_t steps = 0;
   std::string initial;  // resolved data-file path; empty when [generate] is used
   std::optional<GeneratorSpec> generate;
+  std::optional<PrepareSpec> prepare;  // `sid prepare`: build the bed instead of reading or generating it
+  std::string checkpoint_initial;      // [run] initial names a sid checkpoint (.h5): full state, histories
+  std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0 = only on a signal and at the end)
+  int checkpoint_keep = 2;             // checkpoints kept in checkpoints/
   std::vector<SetOp> sets;
   std::string final_dump = "final.dump";
-  double impact_speed = 0;         // 0 = automatic
-  std::uint64_t thermo_every = 0;  // 0 = steps / 100
-  std::uint64_t dump_every = 0;    // 0 = no trajectory
+  double impact_speed = 0;           // 0 = automatic
+  std::uint64_t thermo_every = 0;    // 0 = steps / 100
+  std::uint64_t dump_every = 0;      // 0 = no trajectory
   std::uint64_t snapshot_every = 0;  // 0 = no H5MD snapshots
-  int rebalance_every = 50;        // rebuilds between load-balance checks (0 = never)
+  int rebalance_every = 50;          // rebuilds between load-balance checks (0 = never)
   double rebalance_imbalance = 1.2;
   double progress_seconds = 5.0;
   std::string wall_species;  // name; empty = first species
@@ -53,6 +58,8 @@ struct RunConfig {
 RunConfig load_config(const std::string& path);
 // Exact Hertz contact time (C_H delta_max / V) of two bodies approaching at V.
 double hertz_contact_time(double m_eff, double E_eff, double R_eff, double V);
+// Smallest Hertz contact time over species pairs and walls at `speed` (r_min > 0 overrides the radii).
+double min_hertz_contact_time(const MaterialTable& mt, double r_min, int wall_species, double speed);
 // Errors if dt > 2 % of the smallest Hertz contact time at `speed`, returns a warning text above 1 %.
 std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r_min, double speed);
 // TOML text of the effective configuration (defaults filled in).

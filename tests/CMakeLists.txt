@@ -4,7 +4,8 @@ include(GoogleTest)
 # Shared helpers for tests (base material, small scenes).
 add_library(sid_test_support INTERFACE)
 target_include_directories(sid_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sid_test_support INTERFACE sid_io sid_engine sid_theory sid_decomposition GTest::gtest GTest::gtest_main)
+target_link_libraries(sid_test_support INTERFACE sid_io sid_engine sid_theory sid_decomposition sid_analysis
+                      GTest::gtest GTest::gtest_main)
 
 # tests/unit/*.cpp: fast pure-function tests, one executable.
 file(GLOB SID_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)

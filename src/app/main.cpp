@@ -4,7 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/packing_command.h"
 #include "app/predict_command.h"
+#include "app/prepare_command.h"
 #include "app/run_command.h"
 #include "io/config_schema.h"
 
@@ -16,9 +18,12 @@ int main(int argc, char** argv) {
 
   sid::RunOptions ro;
   CLI::App* run = app.add_subcommand("run", "run a simulation described by a TOML file");
-  run->add_option("config", ro.config, "configuration file (see `sid schema`)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  run->add_option("config", ro.config, "configuration file (see `sid schema`)")->check(CLI::ExistingFile);
+  run->add_option("--resume", ro.resume,
+                  "continue the run in this directory from its newest valid checkpoint (no config argument)")
+      ->check(CLI::ExistingDirectory);
+  run->add_option("--steps", ro.steps,
+                  "total number of steps (overrides [run] steps; extends a resumed run)");
   run->add_option("-o,--output", ro.output_dir, "run directory (default: ./<config name>)");
   run->add_flag("-q,--quiet", ro.quiet, "no progress lines");
 
@@ -32,8 +37,20 @@ int main(int argc, char** argv) {
   exp->add_option("config", eo.config, "configuration file")->required()->check(CLI::ExistingFile);
   exp->add_option("-o,--output", eo.export_liggghts, "output directory")->required();
 
+  sid::PrepareOptions pp;
+  CLI::App* prepare = app.add_subcommand(
+      "prepare", "fill, settle and shave a channel ([prepare] table), or resettle a bed with a new material");
+  prepare->add_option("config", pp.config, "configuration file with a [prepare] table")
+      ->required()
+      ->check(CLI::ExistingFile);
+  prepare->add_option("-o,--output", pp.output_dir, "output directory (default: ./<config name>)");
+  prepare->add_flag("-q,--quiet", pp.quiet, "no progress lines");
+
   sid::PredictOptions po;
   CLI::App* predict = sid::add_predict_subcommand(app, po);
+
+  sid::PackingCommandOptions pko;
+  CLI::App* packing = sid::add_packing_subcommand(app, pko);
 
   int rc = 0;
   try {
@@ -45,12 +62,21 @@ int main(int argc, char** argv) {
   }
   if (*schema) {
     std::cout << sid::schema_text();
+  } else if (*prepare) {
+    rc = sid::prepare_command(pp);
+  } else if (*packing) {
+    rc = sid::packing_command(pko);
   } else if (*predict) {
     rc = sid::predict_command(po);
   } else if (*exp) {
     rc = sid::run_command(eo);
   } else if (*run) {
-    rc = sid::run_command(ro);
+    if (ro.config.empty() == ro.resume.empty()) {
+      std::cerr << "sid run: give either a configuration file or --resume DIR\n";
+      rc = 2;
+    } else {
+      rc = sid::run_command(ro);
+    }
   }
   MPI_Finalize();
   return rc;

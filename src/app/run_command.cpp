@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "app/generators.h"
 #include "app/simulation.h"
 #include "decomposition/mpi_slab_exchange.h"
+#include "io/checkpoint.h"
 #include "io/config.h"
 #include "io/h5md_snapshot.h"
 #include "io/liggghts_data.h"
@@ -45,6 +47,12 @@ std::string hms(double s) {
   return buf;
 }
 
+// Set by SIGTERM / SIGUSR1 (Slurm's --signal); the step loop turns it into a collective stop.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) {
+  g_stop_signal = sig;
+}
+
 }  // namespace
 
 int run_command(const RunOptions& opt) {
@@ -55,20 +63,61 @@ int run_command(const RunOptions& opt) {
   MPI_Comm_size(comm, &ranks);
   const bool root = rank == 0;
   const bool quiet = opt.quiet || !root;
+  const bool resuming = !opt.resume.empty();
+  const std::string config_path = resuming ? (fs::path(opt.resume) / "config.toml").string() : opt.config;
   RunConfig cfg;
   try {
-    cfg = load_config(opt.config);
+    if (resuming && !fs::exists(config_path))
+      throw ConfigError(opt.resume + ": not a sid run directory (no config.toml)");
+    cfg = load_config(config_path);
+    if (opt.steps >= 0) cfg.steps = static_cast<std::uint64_t>(opt.steps);
   } catch (const ConfigError& e) {
     if (root) std::cerr << "sid: error: " << e.what() << "\n";
     return 2;  // every rank parses the same file and fails the same way
   }
-  const fs::path out =
-      opt.output_dir.empty() ? fs::path(fs::path(opt.config).stem().string()) : fs::path(opt.output_dir);
+  const fs::path out = resuming                 ? fs::path(opt.resume)
+                       : opt.output_dir.empty() ? fs::path(fs::path(opt.config).stem().string())
+                                                : fs::path(opt.output_dir);
+  // From here on a SIGTERM / SIGUSR1 is turned into a checkpoint at the next step boundary.
+  g_stop_signal = 0;
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGUSR1, on_stop_signal);
   try {
+    // A checkpoint to start from: the newest readable one of a resumed run (damaged ones are reported and
+    // skipped, so the previous checkpoint is used), or [run] initial = "*.h5".
+    std::string restart_file = cfg.checkpoint_initial;
+    RestartState restart;
+    CheckpointMeta restart_meta;
+    if (resuming) {
+      restart_file.clear();
+      for (const std::string& c : list_checkpoints(out.string())) {
+        try {
+          restart = read_checkpoint(c, comm, &restart_meta);
+          restart_file = c;
+          break;
+        } catch (const CheckpointError& e) {
+          if (root) std::cerr << "sid: warning: skipping checkpoint " << e.what() << "\n";
+        }
+      }
+      if (restart_file.empty())
+        throw ConfigError(out.string() + ": no valid checkpoint in " + (out / "checkpoints").string());
+    } else if (!restart_file.empty()) {
+      try {
+        restart = read_checkpoint(restart_file, comm, &restart_meta);
+      } catch (const CheckpointError& e) {
+        throw ConfigError(e.what());
+      }
+    }
+    if (!restart_file.empty()) {
+      if (!resuming) {  // a prepared bed starts a new run: its histories stay, its clock restarts
+        restart.step = 0;
+        restart.time = 0;
+      }
+    }
     if (root) fs::create_directories(out);
     // Particles: data file or generator.
     DataFile data;
-    if (!cfg.initial.empty()) {
+    if (!cfg.initial.empty() && restart_file.empty()) {
       try {
         if (is_liggghts_dump(cfg.initial)) {  // a user's existing bed as a LIGGGHTS dump
           std::vector<double> rho;
@@ -92,7 +141,9 @@ int run_command(const RunOptions& opt) {
         }
     }
     double r_max = 0, r_min = 1e300;
-    if (!cfg.initial.empty()) {
+    if (!restart_file.empty()) {
+      for (double r : restart.radius) r_max = std::max(r_max, r), r_min = std::min(r_min, r);
+    } else if (!cfg.initial.empty()) {
       for (const auto& a : data.atoms) {
         r_max = std::max(r_max, 0.5 * a.diameter);
         r_min = std::min(r_min, 0.5 * a.diameter);
@@ -121,7 +172,13 @@ int run_command(const RunOptions& opt) {
                                : RebalancePolicy{0, 0.0});
       sim.set_exchange(exchange.get());
     }
-    if (!cfg.initial.empty()) {
+    if (!restart_file.empty()) {
+      try {
+        sim.restore(restart);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(restart_file + ": " + e.what());
+      }
+    } else if (!cfg.initial.empty()) {
       sim.store().reserve(data.atoms.size());
       for (const auto& a : data.atoms)
         if (!exchange || exchange->owns(a.x))  // every rank reads the file and keeps its own slab
@@ -134,13 +191,16 @@ int run_command(const RunOptions& opt) {
                           " non-overlapping particles in the region");
     }
     ParticleStore& s = sim.store();
-    if (exchange) {  // generators run identically on every rank; keep this slab's part
+    if (exchange &&
+        restart_file.empty()) {  // generators run identically on every rank; keep this slab's part
       std::vector<std::size_t> foreign;
       for (std::size_t i = 0; i < s.n_owned(); ++i)
         if (!exchange->owns(s.x[i])) foreign.push_back(i);
       s.remove_owned(foreign);
     }
-    for (const SetOp& op : cfg.sets)
+    // [[set]] acts on a fresh start (a resumed run already carries its effect).
+    if (!resuming && !cfg.sets.empty() && !restart_file.empty()) sim.mark_dirty();
+    for (const SetOp& op : resuming ? std::vector<SetOp>{} : cfg.sets)
       for (std::size_t i = 0; i < s.n_owned(); ++i) {
         if (!selected(op, s.id[i], s.x[i])) continue;
         if (op.velocity) s.v[i] = *op.velocity;
@@ -166,7 +226,7 @@ int run_command(const RunOptions& opt) {
     const std::string warn = check_timestep(cfg, mt, r_min, speed);
     if (!warn.empty() && root) std::cerr << "sid: " << warn << "\n";
     if (cfg.thermo_every == 0) cfg.thermo_every = std::max<std::uint64_t>(1, cfg.steps / 100);
-    if (root) {
+    if (root && !resuming) {
       std::ofstream echo(out / "config.toml");
       echo << config_echo(cfg);
     }
@@ -187,12 +247,34 @@ int run_command(const RunOptions& opt) {
     };
     auto global_frame = [&] { return exchange ? gather_frame(dump_frame(sim), comm) : dump_frame(sim); };
 
-    sim.setup();
+    // Checkpoints: checkpoints/step_<N>.h5, the newest checkpoint_keep kept.
+    auto checkpoint = [&] {
+      if (root) fs::create_directories(out / "checkpoints");
+      char name[64];
+      std::snprintf(name, sizeof name, "step_%012llu.h5",
+                    static_cast<unsigned long long>(sim.counters().step));
+      const fs::path path = out / "checkpoints" / name;
+      CheckpointMeta meta;
+      meta.config_text = config_text;
+      meta.extra_json = "{\"command\": \"run\"}";
+      MPI_Barrier(comm);
+      write_checkpoint(path.string(), sim.capture(), meta, comm);
+      if (root) {
+        const auto all = list_checkpoints(out.string());
+        for (std::size_t k = static_cast<std::size_t>(cfg.checkpoint_keep); k < all.size(); ++k)
+          fs::remove(all[k]);
+      }
+      return path.string();
+    };
+    // A resumed run and an untouched checkpointed bed continue as they are; anything else starts with the
+    // LIGGGHTS setup pass (lists, ghosts, t = 0 forces).
+    if (!resuming && (restart_file.empty() || !cfg.sets.empty())) sim.setup();
     std::ofstream thermo;
     if (root) {
-      thermo.open(out / "thermo.csv");
+      thermo.open(out / "thermo.csv", resuming ? std::ios::app : std::ios::trunc);
       thermo.precision(10);
-      thermo << "step,time_s,kinetic_J,rotational_J,elastic_J,contacts,max_overlap_over_R,rebuilds\n";
+      if (!resuming)
+        thermo << "step,time_s,kinetic_J,rotational_J,elastic_J,contacts,max_overlap_over_R,rebuilds\n";
     }
     auto write_thermo = [&] {
       const EnergyReport e = global_energy();
@@ -203,14 +285,14 @@ int run_command(const RunOptions& opt) {
              << "," << e.elastic << "," << contacts << "," << e.max_overlap_ratio << "," << c.rebuilds
              << "\n";
     };
-    write_thermo();
+    if (!resuming) write_thermo();
     std::FILE* traj = nullptr;
     if (cfg.dump_every > 0) {
-      const DumpFrame fr = global_frame();
+      const DumpFrame fr = resuming ? DumpFrame{} : global_frame();
       if (root) {
-        traj = std::fopen((out / "trajectory.dump").c_str(), "w");
+        traj = std::fopen((out / "trajectory.dump").c_str(), resuming ? "a" : "w");
         if (!traj) throw std::runtime_error((out / "trajectory.dump").string() + ": cannot write");
-        append_dump(traj, fr);
+        if (!resuming) append_dump(traj, fr);
       }
     }
     const std::int64_t n0 = global_count(static_cast<std::int64_t>(s.n_owned()));
@@ -218,11 +300,14 @@ int run_command(const RunOptions& opt) {
       std::cout << "sid: " << n0 << " particles, " << cfg.steps << " steps of " << cfg.sim.dt << " s -> "
                 << out.string() << (ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : std::string())
                 << "\n";
+    if (!quiet && resuming)
+      std::cout << "sid: resumed from " << restart_file << " at step " << sim.counters().step << "\n";
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     auto last = t0;
     double particle_steps = 0;
-    for (std::uint64_t k = 0; k < cfg.steps; ++k) {
+    const std::uint64_t first = sim.counters().step;
+    for (std::uint64_t k = first; k < cfg.steps; ++k) {
       sim.step();
       particle_steps += static_cast<double>(n0);
       if (sim.counters().step % cfg.thermo_every == 0) write_thermo();
@@ -231,19 +316,39 @@ int run_command(const RunOptions& opt) {
         const DumpFrame fr = global_frame();
         if (traj) append_dump(traj, fr);
       }
+      if (cfg.checkpoint_every > 0 && sim.counters().step % cfg.checkpoint_every == 0 &&
+          sim.counters().step < cfg.steps)
+        checkpoint();
+      // Every rank stops at the same step boundary, whichever of them got the signal.
+      const int sig = g_stop_signal;
+      if (exchange ? exchange->any(sig != 0) : sig != 0) {
+        if (traj) std::fclose(traj);
+        thermo.flush();
+        const std::string path = checkpoint();
+        if (root)
+          std::cerr << "sid: stop signal received: checkpoint at step " << sim.counters().step
+                    << " written to " << path << "; continue with: sid run --resume " << out.string() << "\n";
+        std::signal(SIGTERM, SIG_DFL);
+        std::signal(SIGUSR1, SIG_DFL);
+        return kExitCheckpointed;
+      }
       const auto now = clock::now();
       if (!quiet && std::chrono::duration<double>(now - last).count() >= cfg.progress_seconds) {
         last = now;
         const double el = std::chrono::duration<double>(now - t0).count();
-        const double frac = static_cast<double>(k + 1) / cfg.steps;
+        const double frac = static_cast<double>(k + 1 - first) / static_cast<double>(cfg.steps - first);
         std::printf("step %llu/%llu (%.1f %%)  t = %.6g s  %.3g M particle-steps/s  ETA %s\n",
                     static_cast<unsigned long long>(k + 1), static_cast<unsigned long long>(cfg.steps),
-                    100 * frac, sim.counters().time, particle_steps / el / 1e6, hms(el / frac - el).c_str());
+                    100.0 * (k + 1) / cfg.steps, sim.counters().time, particle_steps / el / 1e6,
+                    hms(el / frac - el).c_str());
         std::fflush(stdout);
       }
     }
+    std::signal(SIGTERM, SIG_DFL);
+    std::signal(SIGUSR1, SIG_DFL);
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     if (traj && std::fclose(traj) != 0) throw std::runtime_error("trajectory.dump: write failed");
+    const std::string final_checkpoint = checkpoint();  // the end state, to extend the run or reuse the bed
     if (cfg.snapshot_every > 0 && sim.counters().step % cfg.snapshot_every != 0) snapshot();
     const DumpFrame final_frame = global_frame();
     if (root) write_dump((out / cfg.final_dump).string(), final_frame);
@@ -257,7 +362,7 @@ int run_command(const RunOptions& opt) {
     const double halo_max = exchange ? exchange->max_all(static_cast<double>(exchange->halo_ghosts())) : 0.0;
     nlohmann::json j = {
         {"sid_version", "0.1.0"},
-        {"config", fs::absolute(opt.config).string()},
+        {"config", fs::absolute(config_path).string()},
         {"particles_initial", n0},
         {"particles_final", n_final},
         {"ranks", ranks},
@@ -281,6 +386,8 @@ int run_command(const RunOptions& opt) {
         {"max_overlap_over_radius", e.max_overlap_ratio},
         {"impact_speed_for_dt_check_m_per_s", cfg.impact_speed},
         {"final_dump", cfg.final_dump},
+        {"final_checkpoint", fs::relative(final_checkpoint, out).string()},
+        {"resumed_from", restart_file},
     };
     if (root) write_json_atomic((out / "summary.json").string(), j);
     if (!quiet && exchange)

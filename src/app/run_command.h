@@ -8,7 +8,12 @@ struct RunOptions {
   std::string output_dir;  // empty: ./<config stem>
   bool quiet = false;
   std::string export_liggghts;  // non-empty: write the initial state as a LIGGGHTS bed + deck there and stop
+  std::string resume;    // non-empty: continue the run in this directory from its newest valid checkpoint
+  long long steps = -1;  // >= 0: total steps (overrides [run] steps; with --resume to extend a run)
 };
+
+// Exit code of a run stopped by SIGTERM / SIGUSR1 after writing a checkpoint (EX_TEMPFAIL: try again).
+constexpr int kExitCheckpointed = 75;
 
 // `sid run`: returns the process exit code. Errors in the config are reported, not thrown.
 int run_command(const RunOptions& opt);

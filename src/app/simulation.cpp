@@ -29,6 +29,42 @@ void Simulation::add_particle(std::int64_t id, int species, double radius, doubl
   ready_ = false;
 }
 
+void Simulation::set_materials(MaterialTable mt) {
+  if (mt.species_count() != materials_.species_count())
+    throw std::invalid_argument("a material swap must keep the number of species");
+  materials_ = std::move(mt);  // walls refer to a species index, so they follow the new table
+  ready_ = false;
+}
+
+void Simulation::set_timestep(double dt) {
+  if (!(dt > 0)) throw std::invalid_argument("time step must be positive");
+  settings_.dt = dt;
+}
+
+void Simulation::zero_velocities() {
+  for (std::size_t i = 0; i < store_.n_owned(); ++i)
+    if (!store_.frozen(i)) {
+      store_.v[i].setZero();
+      store_.w[i].setZero();
+    }
+  ready_ = false;  // ghosts and the t = 0 force pass follow the new state
+}
+
+std::size_t Simulation::remove_above(double z) {
+  // Pair histories are saved by id now: the removal below invalidates the list's particle indices.
+  if (!histories_saved_ && !nl_.row_start.empty()) {
+    nl_.save_histories(store_);
+    histories_saved_ = true;
+  }
+  if (store_.n_ghost() != 0) store_.clear_ghosts();
+  std::vector<std::size_t> gone;
+  for (std::size_t i = 0; i < store_.n_owned(); ++i)
+    if (store_.x[i][2] > z) gone.push_back(i);
+  store_.remove_owned(gone);
+  ready_ = false;
+  return gone.size();
+}
+
 double Simulation::max_radius() const {
   double r = 0;
   for (std::size_t i = 0; i < store_.n_owned(); ++i) r = std::max(r, store_.radius[i]);
@@ -94,7 +130,8 @@ void Simulation::check_lost() {
 }
 
 void Simulation::rebuild() {
-  nl_.save_histories(store_);
+  if (!histories_saved_) nl_.save_histories(store_);
+  histories_saved_ = false;
   store_.clear_ghosts();
   const Domain& d = settings_.domain;
   // Wrap owned particles into the box along periodic axes.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/restart_state.h"
 #include "core/domain.h"
 #include "core/material_table.h"
 #include "core/particle_store.h"
@@ -79,7 +80,27 @@ class Simulation {
   // Re-run setup after particles or flags were changed between stages.
   void mark_dirty() { ready_ = false; }
 
+  // Stage changes between runs (channel preparation, material swaps). Contact histories are kept, as
+  // LIGGGHTS keeps them when fix property/global is replaced; forces are recomputed at the next step.
+  void set_materials(MaterialTable mt);
+  void set_gravity(const Vec3& g) { settings_.gravity = g; }
+  void set_timestep(double dt);
+  void set_viscous(double gamma) { settings_.viscous = gamma; }
+  // LIGGGHTS `velocity all set 0 0 0`: translational and angular velocities of free particles zeroed.
+  void zero_velocities();
+  // Removes owned particles whose centre lies above z (LIGGGHTS delete_atoms of a region); returns the count.
+  std::size_t remove_above(double z);
+
   double max_radius() const;
+
+  // Restart support (io/checkpoint). capture() returns this rank's owned particles and every history it is
+  // responsible for (pairs by the owner of the lower id, mover contacts by the free grain's owner).
+  RestartState capture() const;
+  // Rebuilds the state of `all` (every particle of the run): keeps the particles this rank owns, replays the
+  // last neighbor build at the stored build positions (so lists, ghosts and summation order are those of the
+  // uninterrupted run), then puts back the current positions, velocities, forces and histories. No force
+  // pass: the next step() continues exactly where the checkpointed run stopped.
+  void restore(const RestartState& all);
 
  private:
   void rebuild();
@@ -101,6 +122,7 @@ class Simulation {
   DomainExchange* ex_ = nullptr;
   double range_ = 0;  // pair cutoff + skin
   bool ready_ = false;
+  bool histories_saved_ = false;  // pair histories already saved by id (particles were removed since)
 };
 
 }  // namespace sid

@@ -17,6 +17,10 @@ static PairKey key_of(const ParticleStore& s, std::int32_t a, std::int32_t b) {
   return {s.id[b], s.id[a], pack_image_code(s.img[b], s.img[a])};
 }
 
+PairKey NeighborList::key(const ParticleStore& s, std::size_t r, std::size_t k) const {
+  return key_of(s, row_particle[r], partner_index(k));
+}
+
 void NeighborList::save_histories(const ParticleStore& s) {
   saved_.clear();
   for (std::size_t r = 0; r + 1 < row_start.size(); ++r) {
@@ -92,7 +96,8 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
             if (cy + dy >= 0 && cy + dy < D1)
               for (int dz = -1; dz <= 1; ++dz)
                 if (cz + dz >= 0 && cz + dz < D2)
-                  ncell[m++] = c0 + static_cast<std::int64_t>(D1) * D2 + static_cast<std::int64_t>(dy) * D2 + dz;
+                  ncell[m++] =
+                      c0 + static_cast<std::int64_t>(D1) * D2 + static_cast<std::int64_t>(dy) * D2 + dz;
         for (int p = 1; p < m; ++p)  // ascending key order of the partners (insertion sort: m <= 13)
           for (int q = p; q > 0 && ncell[q] < ncell[q - 1]; --q) std::swap(ncell[q], ncell[q - 1]);
         for (std::int32_t r = cell_start[c0]; r < cell_start[c0 + 1]; ++r) {

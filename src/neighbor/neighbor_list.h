@@ -38,8 +38,8 @@ class NeighborList {
   // Contact history lives in compact slots: only pairs that have touched since the last build own one, so
   // the per-entry cost is 8 bytes instead of 56 (the 100k-particle bed no longer spills out of L3).
   static constexpr std::uint32_t kNoSlot = 0xffffffffu;
-  std::vector<std::uint32_t> slot;         // per entry: index into histories, or kNoSlot
-  std::vector<ContactHistory> histories;   // oriented from the lower to the higher global id
+  std::vector<std::uint32_t> slot;        // per entry: index into histories, or kNoSlot
+  std::vector<ContactHistory> histories;  // oriented from the lower to the higher global id
   // Per slot: number of the last force pass in which the pair touched, so no per-step clearing is needed.
   // A separated pair keeps its history while it stays in the list (LIGGGHTS 3.8), but only pairs touching
   // at the last pass carry it across a rebuild.
@@ -65,6 +65,21 @@ class NeighborList {
   // The saved histories between save_histories() and build() (migration adds those of arriving particles).
   std::vector<std::pair<PairKey, ContactHistory>>& saved() { return saved_; }
   std::size_t pairs() const { return partner.size(); }
+  // Identity of entry k of row r.
+  PairKey key(const ParticleStore& s, std::size_t r, std::size_t k) const;
+  // Restart: gives every entry whose key is in `sorted` (ascending by key) that history; `touched` marks it
+  // as touching at the last pass. Call right after build() with nothing saved.
+  template <class Lookup>
+  void restore_histories(const ParticleStore& s, const Lookup& find) {
+    for (std::size_t r = 0; r + 1 < row_start.size(); ++r)
+      for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k) {
+        bool touched = false;
+        ContactHistory h;
+        if (!find(key(s, r, k), h, touched)) continue;
+        slot[k] = new_slot(h);
+        touched_pass[slot[k]] = touched ? pass : 0;
+      }
+  }
   // Work arrays of the force loop (kept to avoid reallocation every step).
   std::vector<std::uint32_t> scratch_entry;
   std::vector<std::int32_t> scratch_row;

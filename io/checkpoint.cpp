@@ -1,0 +1,372 @@
+#include "io/checkpoint.h"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+
+namespace sid {
+
+namespace {
+
+constexpr int kFormatVersion = 1;
+constexpr const char* kFormat = "sid-checkpoint";
+
+// RAII for HDF5 handles (closing order matters less than never leaking them on an exception).
+struct H {
+  hid_t id = -1;
+  herr_t (*close)(hid_t) = nullptr;
+  H(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
+  H(const H&) = delete;
+  H& operator=(const H&) = delete;
+  ~H() {
+    if (id >= 0 && close) close(id);
+  }
+  operator hid_t() const { return id; }
+};
+
+void need(herr_t e, const std::string& what) {
+  if (e < 0) throw CheckpointError("HDF5 error: " + what);
+}
+hid_t need_id(hid_t h, const std::string& what) {
+  if (h < 0) throw CheckpointError("HDF5 error: " + what);
+  return h;
+}
+
+template <class T>
+void attr(hid_t obj, const char* name, hid_t type, const T& v) {
+  H sp(H5Screate(H5S_SCALAR), H5Sclose);
+  H a(need_id(H5Acreate2(obj, name, type, sp, H5P_DEFAULT, H5P_DEFAULT), name), H5Aclose);
+  need(H5Awrite(a, type, &v), name);
+}
+void string_attr(hid_t obj, const char* name, const std::string& value) {
+  H t(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(t, std::max<std::size_t>(1, value.size()));
+  H sp(H5Screate(H5S_SCALAR), H5Sclose);
+  H a(need_id(H5Acreate2(obj, name, t, sp, H5P_DEFAULT, H5P_DEFAULT), name), H5Aclose);
+  need(H5Awrite(a, t, value.empty() ? "" : value.data()), name);
+}
+
+// Collective write of this rank's `rows` x `width` block at row `offset` of a {total, width} dataset.
+void write_block(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows, hsize_t width,
+                 hsize_t offset, hsize_t total) {
+  const hsize_t dims[2] = {total, width};
+  H fs(H5Screate_simple(2, dims, nullptr), H5Sclose);
+  H dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (total > 0) {
+    const hsize_t chunk[2] = {std::min<hsize_t>(total, std::max<hsize_t>(1, 65536 / width)), width};
+    need(H5Pset_chunk(dcpl, 2, chunk), name);
+    need(H5Pset_fletcher32(dcpl), name);  // per-chunk checksum: a flipped bit is an error on read
+  }
+  H d(need_id(H5Dcreate2(group, name, type, fs, H5P_DEFAULT, dcpl, H5P_DEFAULT), name), H5Dclose);
+  const hsize_t start[2] = {offset, 0}, count[2] = {rows, width};
+  if (rows > 0)
+    need(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr), name);
+  else
+    H5Sselect_none(fs);
+  H ms(H5Screate_simple(2, count, nullptr), H5Sclose);
+  if (rows == 0) H5Sselect_none(ms);
+  if (total == 0) return;  // same on every rank: nothing to write
+  H x(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  H5Pset_dxpl_mpio(x, H5FD_MPIO_COLLECTIVE);  // filtered datasets need collective writes
+  const double dummy = 0;                     // HDF5 refuses a null buffer even for an empty selection
+  need(H5Dwrite(d, type, ms, fs, x, rows > 0 ? data : &dummy), std::string("writing ") + name);
+}
+
+template <class T>
+std::vector<T> read_all(hid_t group, const char* name, hid_t type, hsize_t rows, hsize_t width,
+                        const std::string& path) {
+  std::vector<T> out(rows * width);
+  const hid_t d = H5Dopen2(group, name, H5P_DEFAULT);
+  if (d < 0)
+    throw CheckpointError(path + ": dataset " + name + " is missing (not a complete sid checkpoint)");
+  H dh(d, H5Dclose);
+  H fs(H5Dget_space(d), H5Sclose);
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(fs) != 2 || H5Sget_simple_extent_dims(fs, dims, nullptr) < 0 ||
+      dims[0] != rows || dims[1] != width)
+    throw CheckpointError(path + ": dataset " + std::string(name) + " has the wrong shape");
+  if (rows == 0) return out;
+  if (H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    throw CheckpointError(path + ": dataset " + std::string(name) +
+                          " fails its checksum or cannot be read: the file is corrupt");
+  return out;
+}
+
+template <class T>
+T read_attr(hid_t obj, const char* name, hid_t type, const std::string& path) {
+  if (H5Aexists(obj, name) <= 0)
+    throw CheckpointError(path + ": attribute " + std::string(name) + " is missing");
+  H a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  T v{};
+  if (a < 0 || H5Aread(a, type, &v) < 0)
+    throw CheckpointError(path + ": attribute " + std::string(name) + " unreadable");
+  return v;
+}
+std::string read_string_attr(hid_t obj, const char* name, const std::string& path) {
+  if (H5Aexists(obj, name) <= 0) return {};
+  H a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  H t(H5Aget_type(a), H5Tclose);
+  const std::size_t n = H5Tget_size(t);
+  std::string s(n, '\0');
+  H mt(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(mt, n);
+  if (H5Aread(a, mt, s.data()) < 0)
+    throw CheckpointError(path + ": attribute " + std::string(name) + " unreadable");
+  while (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+std::vector<double> flat(const std::vector<Vec3>& v) {
+  std::vector<double> o(3 * v.size());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int c = 0; c < 3; ++c) o[3 * i + c] = v[i][c];
+  return o;
+}
+std::vector<Vec3> unflat(const std::vector<double>& o) {
+  std::vector<Vec3> v(o.size() / 3);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = Vec3(o[3 * i], o[3 * i + 1], o[3 * i + 2]);
+  return v;
+}
+std::vector<double> flat(const std::vector<ContactHistory>& v) {
+  std::vector<double> o(6 * v.size());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int c = 0; c < 3; ++c) o[6 * i + c] = v[i].xi[c], o[6 * i + 3 + c] = v[i].Mh[c];
+  return o;
+}
+std::vector<ContactHistory> unflat_h(const std::vector<double>& o) {
+  std::vector<ContactHistory> v(o.size() / 6);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    v[i].xi = Vec3(o[6 * i], o[6 * i + 1], o[6 * i + 2]);
+    v[i].Mh = Vec3(o[6 * i + 3], o[6 * i + 4], o[6 * i + 5]);
+  }
+  return v;
+}
+
+// Offset of this rank's rows and the total, for n local rows.
+void layout(MPI_Comm comm, hsize_t n, hsize_t& offset, hsize_t& total) {
+  unsigned long long mine = n, off = 0, tot = 0;
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Exscan(&mine, &off, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  if (rank == 0) off = 0;
+  MPI_Allreduce(&mine, &tot, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  offset = off;
+  total = tot;
+}
+
+struct Silence {  // HDF5 prints its error stack by default; our messages say what went wrong
+  H5E_auto2_t f = nullptr;
+  void* data = nullptr;
+  Silence() {
+    H5Eget_auto2(H5E_DEFAULT, &f, &data);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~Silence() { H5Eset_auto2(H5E_DEFAULT, f, data); }
+};
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const RestartState& st, const CheckpointMeta& meta,
+                      MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const std::string tmp = path + ".tmp";
+  {
+    H fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+    H f(need_id(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "creating " + tmp), H5Fclose);
+    const hsize_t n = st.size(), W = static_cast<hsize_t>(st.n_walls);
+    hsize_t off = 0, total = 0;
+    layout(comm, n, off, total);
+    {
+      H g(H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+      write_block(g, "id", H5T_NATIVE_INT64, st.id.data(), n, 1, off, total);
+      write_block(g, "species", H5T_NATIVE_INT32, st.species.data(), n, 1, off, total);
+      write_block(g, "flags", H5T_NATIVE_UINT8, st.flags.data(), n, 1, off, total);
+      write_block(g, "radius", H5T_NATIVE_DOUBLE, st.radius.data(), n, 1, off, total);
+      write_block(g, "mass", H5T_NATIVE_DOUBLE, st.mass.data(), n, 1, off, total);
+      const std::pair<const char*, const std::vector<Vec3>*> vecs[] = {
+          {"position", &st.x}, {"velocity", &st.v}, {"omega", &st.w},
+          {"force", &st.f},    {"torque", &st.t},   {"position_at_build", &st.x_build}};
+      for (const auto& [name, v] : vecs)
+        write_block(g, name, H5T_NATIVE_DOUBLE, flat(*v).data(), n, 3, off, total);
+      // {n, 6 per wall}; a run without walls stores one zero block per particle to keep the layout fixed.
+      const std::vector<double> wh = W > 0 ? flat(st.wall_history) : std::vector<double>(6 * n, 0.0);
+      write_block(g, "wall_history", H5T_NATIVE_DOUBLE, wh.data(), n, W > 0 ? 6 * W : 6, off, total);
+      write_block(g, "wall_touch", H5T_NATIVE_UINT8, st.wall_touch.data(), n, 1, off, total);
+    }
+    {
+      const hsize_t np = st.pairs.size();
+      layout(comm, np, off, total);
+      std::vector<std::int64_t> lo, hi;
+      std::vector<std::int32_t> code;
+      std::vector<std::uint8_t> touched;
+      std::vector<ContactHistory> h;
+      for (const PairRecord& p : st.pairs) {
+        lo.push_back(p.key.lo), hi.push_back(p.key.hi), code.push_back(p.key.code);
+        touched.push_back(p.touched ? 1 : 0), h.push_back(p.h);
+      }
+      H g(H5Gcreate2(f, "pairs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+      write_block(g, "lo", H5T_NATIVE_INT64, lo.data(), np, 1, off, total);
+      write_block(g, "hi", H5T_NATIVE_INT64, hi.data(), np, 1, off, total);
+      write_block(g, "image_code", H5T_NATIVE_INT32, code.data(), np, 1, off, total);
+      write_block(g, "touched", H5T_NATIVE_UINT8, touched.data(), np, 1, off, total);
+      write_block(g, "history", H5T_NATIVE_DOUBLE, flat(h).data(), np, 6, off, total);
+      attr(f, "pairs", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
+    }
+    {
+      const hsize_t nm = st.movers.size();
+      layout(comm, nm, off, total);
+      std::vector<std::int64_t> lo, hi;
+      std::vector<std::int32_t> code;
+      std::vector<ContactHistory> h;
+      for (const auto& [k, v] : st.movers)
+        lo.push_back(k.lo), hi.push_back(k.hi), code.push_back(k.code), h.push_back(v);
+      H g(H5Gcreate2(f, "mover_contacts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+      write_block(g, "lo", H5T_NATIVE_INT64, lo.data(), nm, 1, off, total);
+      write_block(g, "hi", H5T_NATIVE_INT64, hi.data(), nm, 1, off, total);
+      write_block(g, "image_code", H5T_NATIVE_INT32, code.data(), nm, 1, off, total);
+      write_block(g, "history", H5T_NATIVE_DOUBLE, flat(h).data(), nm, 6, off, total);
+      attr(f, "mover_contacts", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
+    }
+    layout(comm, n, off, total);
+    string_attr(f, "format", kFormat);
+    attr(f, "format_version", H5T_NATIVE_INT, kFormatVersion);
+    string_attr(f, "sid_version", "0.1.0");
+    attr(f, "particles", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
+    attr(f, "walls", H5T_NATIVE_INT, st.n_walls);
+    attr(f, "step", H5T_NATIVE_UINT64, st.step);
+    attr(f, "time", H5T_NATIVE_DOUBLE, st.time);
+    attr(f, "rebuilds", H5T_NATIVE_UINT64, st.rebuilds);
+    attr(f, "lost", H5T_NATIVE_UINT64, st.lost);
+    attr(f, "movers_removed", H5T_NATIVE_UINT64, st.movers_removed);
+    string_attr(f, "config", meta.config_text);
+    string_attr(f, "rng_state", meta.rng_state);
+    string_attr(f, "extra", meta.extra_json);
+    // Everything above is on disk before `complete` exists: a file without it was cut short.
+    need(H5Fflush(f, H5F_SCOPE_GLOBAL), "flushing " + tmp);
+    attr(f, "complete", H5T_NATIVE_INT, 1);
+  }
+  MPI_Barrier(comm);  // the file is closed on every rank
+  int ok = 1;
+  if (rank == 0) ok = std::rename(tmp.c_str(), path.c_str()) == 0;
+  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
+  if (!ok) throw CheckpointError(path + ": cannot rename the finished checkpoint into place");
+}
+
+std::string checkpoint_problem(const std::string& path) {
+  Silence quiet;
+  if (!std::filesystem::exists(path)) return "no such file";
+  if (H5Fis_hdf5(path.c_str()) <= 0) return "not an HDF5 file (or its header is damaged)";
+  const hid_t fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (fid < 0) return "cannot be opened as HDF5 (truncated or damaged)";
+  H f(fid, H5Fclose);
+  if (read_string_attr(f, "format", path) != kFormat) return "not a sid checkpoint";
+  if (H5Aexists(f, "complete") <= 0) return "incomplete: the writer stopped before finishing it";
+  int complete = 0, version = 0;
+  {
+    H a(H5Aopen(f, "complete", H5P_DEFAULT), H5Aclose);
+    if (a < 0 || H5Aread(a, H5T_NATIVE_INT, &complete) < 0 || complete != 1) return "incomplete";
+  }
+  {
+    H a(H5Aopen(f, "format_version", H5P_DEFAULT), H5Aclose);
+    if (a < 0 || H5Aread(a, H5T_NATIVE_INT, &version) < 0) return "no format version";
+  }
+  if (version != kFormatVersion)
+    return "format version " + std::to_string(version) + " (this sid reads " +
+           std::to_string(kFormatVersion) + ")";
+  return {};
+}
+
+RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointMeta* meta) {
+  // Every rank validates the same file the same way, so they throw together.
+  const std::string problem = checkpoint_problem(path);
+  if (!problem.empty()) throw CheckpointError(path + ": refused: " + problem);
+  Silence quiet;
+  H fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+  const hid_t fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
+  if (fid < 0) throw CheckpointError(path + ": refused: cannot be opened");
+  H f(fid, H5Fclose);
+  RestartState st;
+  const auto n = read_attr<std::uint64_t>(f, "particles", H5T_NATIVE_UINT64, path);
+  st.n_walls = read_attr<int>(f, "walls", H5T_NATIVE_INT, path);
+  st.step = read_attr<std::uint64_t>(f, "step", H5T_NATIVE_UINT64, path);
+  st.time = read_attr<double>(f, "time", H5T_NATIVE_DOUBLE, path);
+  st.rebuilds = read_attr<std::uint64_t>(f, "rebuilds", H5T_NATIVE_UINT64, path);
+  st.lost = read_attr<std::uint64_t>(f, "lost", H5T_NATIVE_UINT64, path);
+  st.movers_removed = read_attr<std::uint64_t>(f, "movers_removed", H5T_NATIVE_UINT64, path);
+  // Read errors are collected so that every rank reports the same outcome.
+  std::string error;
+  try {
+    H g(H5Gopen2(f, "particles", H5P_DEFAULT), H5Gclose);
+    if (g < 0) throw CheckpointError(path + ": group particles is missing");
+    st.id = read_all<std::int64_t>(g, "id", H5T_NATIVE_INT64, n, 1, path);
+    st.species = read_all<std::int32_t>(g, "species", H5T_NATIVE_INT32, n, 1, path);
+    st.flags = read_all<std::uint8_t>(g, "flags", H5T_NATIVE_UINT8, n, 1, path);
+    st.radius = read_all<double>(g, "radius", H5T_NATIVE_DOUBLE, n, 1, path);
+    st.mass = read_all<double>(g, "mass", H5T_NATIVE_DOUBLE, n, 1, path);
+    st.x = unflat(read_all<double>(g, "position", H5T_NATIVE_DOUBLE, n, 3, path));
+    st.v = unflat(read_all<double>(g, "velocity", H5T_NATIVE_DOUBLE, n, 3, path));
+    st.w = unflat(read_all<double>(g, "omega", H5T_NATIVE_DOUBLE, n, 3, path));
+    st.f = unflat(read_all<double>(g, "force", H5T_NATIVE_DOUBLE, n, 3, path));
+    st.t = unflat(read_all<double>(g, "torque", H5T_NATIVE_DOUBLE, n, 3, path));
+    st.x_build = unflat(read_all<double>(g, "position_at_build", H5T_NATIVE_DOUBLE, n, 3, path));
+    const hsize_t W = st.n_walls > 0 ? 6 * st.n_walls : 6;
+    const auto wh = read_all<double>(g, "wall_history", H5T_NATIVE_DOUBLE, n, W, path);
+    if (st.n_walls > 0) st.wall_history = unflat_h(wh);
+    st.wall_touch = read_all<std::uint8_t>(g, "wall_touch", H5T_NATIVE_UINT8, n, 1, path);
+    {
+      const auto np = read_attr<std::uint64_t>(f, "pairs", H5T_NATIVE_UINT64, path);
+      H p(H5Gopen2(f, "pairs", H5P_DEFAULT), H5Gclose);
+      if (p < 0) throw CheckpointError(path + ": group pairs is missing");
+      const auto lo = read_all<std::int64_t>(p, "lo", H5T_NATIVE_INT64, np, 1, path);
+      const auto hi = read_all<std::int64_t>(p, "hi", H5T_NATIVE_INT64, np, 1, path);
+      const auto code = read_all<std::int32_t>(p, "image_code", H5T_NATIVE_INT32, np, 1, path);
+      const auto touched = read_all<std::uint8_t>(p, "touched", H5T_NATIVE_UINT8, np, 1, path);
+      const auto h = unflat_h(read_all<double>(p, "history", H5T_NATIVE_DOUBLE, np, 6, path));
+      st.pairs.resize(np);
+      for (std::size_t k = 0; k < np; ++k)
+        st.pairs[k] = PairRecord{{lo[k], hi[k], code[k]}, h[k], touched[k] != 0};
+    }
+    {
+      const auto nm = read_attr<std::uint64_t>(f, "mover_contacts", H5T_NATIVE_UINT64, path);
+      H p(H5Gopen2(f, "mover_contacts", H5P_DEFAULT), H5Gclose);
+      if (p < 0) throw CheckpointError(path + ": group mover_contacts is missing");
+      const auto lo = read_all<std::int64_t>(p, "lo", H5T_NATIVE_INT64, nm, 1, path);
+      const auto hi = read_all<std::int64_t>(p, "hi", H5T_NATIVE_INT64, nm, 1, path);
+      const auto code = read_all<std::int32_t>(p, "image_code", H5T_NATIVE_INT32, nm, 1, path);
+      const auto h = unflat_h(read_all<double>(p, "history", H5T_NATIVE_DOUBLE, nm, 6, path));
+      for (std::size_t k = 0; k < nm; ++k) st.movers.emplace_back(PairKey{lo[k], hi[k], code[k]}, h[k]);
+    }
+    if (meta) {
+      meta->config_text = read_string_attr(f, "config", path);
+      meta->rng_state = read_string_attr(f, "rng_state", path);
+      meta->extra_json = read_string_attr(f, "extra", path);
+    }
+  } catch (const CheckpointError& e) {
+    error = e.what();
+  }
+  int bad = error.empty() ? 0 : 1;
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MAX, comm);
+  if (bad) throw CheckpointError(error.empty() ? path + ": refused: another rank could not read it" : error);
+  return st;
+}
+
+std::vector<std::string> list_checkpoints(const std::string& run_dir) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  const fs::path dir = fs::path(run_dir) / "checkpoints";
+  if (!fs::is_directory(dir)) return out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("step_", 0) == 0 && e.path().extension() == ".h5") out.push_back(e.path().string());
+  }
+  std::sort(out.rbegin(), out.rend());  // zero-padded step numbers: newest first
+  return out;
+}
+
+}  // namespace sid

@@ -1,0 +1,60 @@
+#include "app/bed_measurements.h"
+
+#include <cmath>
+
+#include "decomposition/periodic_images.h"
+
+namespace sid {
+
+OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double bin, int bins) {
+  OverlapBins o;
+  o.bin = bin;
+  o.sum.assign(bins, 0.0);
+  o.count.assign(bins, 0.0);
+  const ParticleStore& s = sim.store();
+  const NeighborList& nl = sim.neighbors();
+  const Domain& d = sim.settings().domain;
+  for (std::size_t r = 0; r + 1 < nl.row_start.size(); ++r) {
+    const std::int32_t a = nl.row_particle[r];
+    for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
+      const std::int32_t b = nl.partner_index(k);
+      const std::int32_t lo = s.id[a] < s.id[b] ? a : b;
+      if (static_cast<std::size_t>(lo) >= s.n_owned()) continue;  // the lower id's owner counts it
+      if (s.frozen(a) && s.frozen(b)) continue;
+      const Vec3 pa = image_position(s, a, d), pb = image_position(s, b, d);
+      const double delta = s.radius[a] + s.radius[b] - (pa - pb).norm();
+      if (delta <= 0) continue;
+      const double depth = surface - 0.5 * (pa[2] + pb[2]);
+      const int kb = static_cast<int>(std::floor(depth / bin));
+      if (kb < 0 || kb >= bins) continue;
+      o.sum[kb] += delta;
+      o.count[kb] += 1;
+    }
+  }
+  return o;
+}
+
+SettleState settle_state(const Simulation& sim) {
+  SettleState st;
+  const ParticleStore& s = sim.store();
+  for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    if (s.frozen(i)) continue;
+    const double v2 = s.v[i].squaredNorm();
+    st.max_speed = std::max(st.max_speed, std::sqrt(v2));
+    st.kinetic_sum +=
+        0.5 * s.mass[i] * v2 + 0.2 * s.mass[i] * s.radius[i] * s.radius[i] * s.w[i].squaredNorm();
+    st.free_count += 1;
+    st.vz_sum += s.v[i][2];
+  }
+  return st;
+}
+
+std::int64_t count_faster(const Simulation& sim, double v) {
+  const ParticleStore& s = sim.store();
+  std::int64_t n = 0;
+  for (std::size_t i = 0; i < s.n_owned(); ++i)
+    if (!s.frozen(i) && s.v[i].squaredNorm() > v * v) ++n;
+  return n;
+}
+
+}  // namespace sid

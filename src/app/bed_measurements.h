@@ -1,0 +1,30 @@
+#pragma once
+// Measurements of a settled bed on one rank's part: contact overlaps by depth (delta0(z)) and settling
+// indicators. Sums are returned per bin so ranks can add them up.
+#include <vector>
+
+#include "app/simulation.h"
+
+namespace sid {
+
+struct OverlapBins {
+  double bin = 0;             // depth bin width (m); bin k covers depths [k bin, (k + 1) bin)
+  std::vector<double> sum;    // sum of overlaps of touching grain pairs whose midpoint falls in the bin (m)
+  std::vector<double> count;  // number of such pairs
+};
+
+// Every touching grain pair counted once over all ranks (by the rank owning its lower-id grain); depth is
+// measured down from `surface` (m) at the pair midpoint. Wall contacts are left out (the floor is frozen).
+OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double bin, int bins);
+
+struct SettleState {
+  double max_speed = 0;    // m/s, free owned grains
+  double kinetic_sum = 0;  // J, translational + rotational, free owned grains
+  double free_count = 0;   // number of free owned grains
+  double vz_sum = 0;       // sum of vertical velocities (m/s): a bed still compacting falls as a whole
+};
+SettleState settle_state(const Simulation& sim);
+// Free owned grains moving faster than v.
+std::int64_t count_faster(const Simulation& sim, double v);
+
+}  // namespace sid

@@ -1,0 +1,43 @@
+#include "app/prepare_spec.h"
+
+#include <stdexcept>
+
+namespace sid {
+
+// Packing is set by the friction during the fill (the classic control: frictionless spheres pour to ~64 %,
+// very rough ones far looser). Every preset starts the column at 0.5 m/s (x R / 1.25 mm) with the decks' pour
+// restitution (0.06) and no rolling damping; the final material is applied after the fill. The friction
+// values were tuned on 64 R x 16 R x 48 R channels of the base material (docs/preparation.md has every run):
+// phi0 is 0.621 at mu 0.05, 0.605 at 0.15, 0.597 at 0.2, 0.592 at 0.25, 0.567 at (0.3, mu_r 0.1), 0.549 at
+// (0.3, mu_r 0.2), 0.47 with the final material's own mu 1, mu_r 0.8.
+FillRecipe preset_recipe(const std::string& preset) {
+  FillRecipe r;
+  r.restitution = 0.06;
+  r.rolling_damping = 0.0;
+  r.speed_at_base_radius = 0.5;
+  if (preset == "compact") {
+    r.friction = 0.05;
+    r.rolling_friction = 0.0;
+    return r;
+  }
+  if (preset == "medium") {
+    r.friction = 0.25;
+    r.rolling_friction = 0.0;
+    return r;
+  }
+  if (preset == "loose") {
+    r.friction = 0.3;
+    r.rolling_friction = 0.2;
+    return r;
+  }
+  throw std::invalid_argument("unknown preset '" + preset + "' (loose, medium or compact)");
+}
+
+double preset_target_phi(const std::string& preset) {
+  if (preset == "loose") return 0.55;
+  if (preset == "medium") return 0.59;
+  if (preset == "compact") return 0.62;
+  throw std::invalid_argument("unknown preset '" + preset + "'");
+}
+
+}  // namespace sid

@@ -1,0 +1,43 @@
+#pragma once
+// What `sid prepare` builds: a channel filled by fast deposition, settled, shaved and measured.
+// See docs/preparation.md for the method and how the presets reach their packing fractions.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sid {
+
+// Deposition material and speed of one preset (the rest of the material is the final one).
+struct FillRecipe {
+  double friction = 1.0;              // mu while filling
+  double rolling_friction = 0.8;      // mu_r while filling
+  double restitution = 0.06;          // e while filling (the authors' pour decks)
+  double rolling_damping = 0.0;       // eta_r while filling (the authors' pour decks)
+  double speed_at_base_radius = 0.5;  // m/s start speed of the column at R = 1.25 mm, scaled by R / 1.25 mm
+};
+
+// Preset recipes: "loose", "medium", "compact"; throws std::invalid_argument for another name.
+FillRecipe preset_recipe(const std::string& preset);
+// Target Voronoi phi0 of a preset (monodisperse base material).
+double preset_target_phi(const std::string& preset);
+
+struct PrepareSpec {
+  std::string preset = "medium";
+  FillRecipe fill;
+  std::vector<double> fractions;  // number fraction per species (normalised); empty = first species only
+  double lattice_spacing = 1.1;   // start lattice pitch in diameters of the largest grain
+  std::uint64_t seed = 1;
+  // Settling: velocities are zeroed every zero_every steps (the decks' `velocity all set 0 0 0`); the bed is
+  // settled when, just before a zeroing, max |v| < settle_max_speed and the mean kinetic energy per particle
+  // < settle_mean_kinetic. 0 = automatic (docs/preparation.md).
+  std::uint64_t zero_every = 0;
+  double settle_max_speed = 0;
+  double settle_mean_kinetic = 0;
+  std::uint64_t max_steps = 400000;  // fill + settle, per stage; reaching it is an error
+  double floor_raft = 0;             // frozen floor layer thickness above the floor (m); 0 = 1.6 R
+  std::string from;                  // an existing bed: skip the fill, swap the material and resettle
+  bool shave = true;                 // delete grains above the target height after the fill
+};
+
+}  // namespace sid

@@ -1,0 +1,128 @@
+// Simulation::capture / restore: the engine side of checkpoints (see restart_state.h).
+#include <algorithm>
+#include <sstream>
+#include <unordered_map>
+
+#include "app/simulation.h"
+
+namespace sid {
+
+RestartState Simulation::capture() const {
+  RestartState st;
+  const ParticleStore& s = store_;
+  const std::size_t n = s.n_owned();
+  st.n_walls = s.n_walls;
+  for (std::size_t i = 0; i < n; ++i) {
+    st.id.push_back(s.id[i]);
+    st.species.push_back(s.species[i]);
+    st.flags.push_back(s.flags[i]);
+    st.radius.push_back(s.radius[i]);
+    st.mass.push_back(s.mass[i]);
+    st.x.push_back(s.x[i]);
+    st.v.push_back(s.v[i]);
+    st.w.push_back(s.w[i]);
+    st.f.push_back(s.f[i]);
+    st.t.push_back(s.t[i]);
+    st.x_build.push_back(s.x_at_build[i]);
+    for (int k = 0; k < s.n_walls; ++k) st.wall_history.push_back(s.wall_history[i * s.n_walls + k]);
+    st.wall_touch.push_back(s.wall_touch.empty() ? 0 : s.wall_touch[i]);
+  }
+  // Pair histories: each pair once over all ranks, by the rank owning its lower-id grain.
+  const NeighborList& nl = nl_;
+  for (std::size_t r = 0; r + 1 < nl.row_start.size(); ++r) {
+    const std::int32_t a = nl.row_particle[r];
+    for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
+      if (nl.slot[k] == NeighborList::kNoSlot) continue;
+      const std::int32_t b = nl.partner_index(k);
+      const std::int32_t lo = s.id[a] < s.id[b] ? a : b;
+      if (static_cast<std::size_t>(lo) >= n) continue;
+      PairRecord pr;
+      pr.key = nl.key(s, r, k);
+      pr.h = nl.histories[nl.slot[k]];
+      pr.touched = nl.touched_pass[nl.slot[k]] == nl.pass;
+      st.pairs.push_back(pr);
+    }
+  }
+  // Mover contacts live on the rank owning the free grain (MoverContacts only meets owned grains).
+  for (const auto& [key, h] : movers_.histories()) st.movers.emplace_back(key, h);
+  st.step = c_.step;
+  st.time = c_.time;
+  st.rebuilds = c_.rebuilds;
+  st.lost = c_.lost;
+  st.movers_removed = c_.movers_removed;
+  return st;
+}
+
+void Simulation::restore(const RestartState& all) {
+  if (all.n_walls != static_cast<int>(walls_.size())) {
+    std::ostringstream m;
+    m << "the checkpoint has " << all.n_walls << " walls, this configuration " << walls_.size();
+    throw std::invalid_argument(m.str());
+  }
+  if (store_.size() != 0) throw std::logic_error("restore() needs an empty simulation");
+  // 1. This rank's particles at their positions of the last neighbor build.
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (ex_ && !ex_->owns(all.x_build[i])) continue;
+    store_.add_owned(all.id[i], all.species[i], all.radius[i], all.mass[i], all.x_build[i], all.v[i],
+                     all.w[i], all.flags[i]);
+  }
+  for (std::size_t i = 0; i < store_.n_owned(); ++i) {
+    std::uint8_t& fl = store_.flags[i];
+    fl &= static_cast<std::uint8_t>(~kMover);
+    if ((fl & kFrozen) && !store_.v[i].isZero(0)) fl |= kMover;
+  }
+  const double r_max = ex_ ? ex_->max_all(max_radius()) : max_radius();
+  range_ = 2.0 * r_max + settings_.skin;
+  // 2. Replay the build: same owners, order, ghosts, images, lists and wall candidates as the original.
+  rebuild();
+  // 3. Current state of every owned particle and ghost (a ghost is an exact copy of its owner).
+  std::unordered_map<std::int64_t, std::size_t> where;
+  where.reserve(all.size() * 2);
+  for (std::size_t i = 0; i < all.size(); ++i) where.emplace(all.id[i], i);
+  ParticleStore& s = store_;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto it = where.find(s.id[i]);
+    if (it == where.end()) throw std::logic_error("restore: a ghost without an owner in the checkpoint");
+    const std::size_t g = it->second;
+    s.x[i] = all.x[g];
+    s.v[i] = all.v[g];
+    s.w[i] = all.w[g];
+    if (i < s.n_owned()) {
+      s.f[i] = all.f[g];
+      s.t[i] = all.t[g];
+      for (int k = 0; k < s.n_walls; ++k)
+        s.wall_history[i * s.n_walls + k] = all.wall_history[g * s.n_walls + k];
+      if (!s.wall_touch.empty()) s.wall_touch[i] = all.wall_touch[g];
+    }
+  }
+  // 4. Pair histories into the rebuilt list, mover contacts of the grains owned here.
+  std::vector<const PairRecord*> sorted;
+  sorted.reserve(all.pairs.size());
+  for (const PairRecord& p : all.pairs) sorted.push_back(&p);
+  std::sort(sorted.begin(), sorted.end(),
+            [](const PairRecord* a, const PairRecord* b) { return a->key < b->key; });
+  nl_.restore_histories(s, [&](const PairKey& key, ContactHistory& h, bool& touched) {
+    auto it = std::lower_bound(sorted.begin(), sorted.end(), key,
+                               [](const PairRecord* e, const PairKey& k) { return e->key < k; });
+    if (it == sorted.end() || (*it)->key != key) return false;
+    h = (*it)->h;
+    touched = (*it)->touched;
+    return true;
+  });
+  std::unordered_map<std::int64_t, bool> owned_free;
+  for (std::size_t i = 0; i < s.n_owned(); ++i)
+    if (!s.frozen(i)) owned_free.emplace(s.id[i], true);
+  auto& mh = movers_.histories();
+  mh.clear();
+  for (const auto& [key, h] : all.movers)
+    if (owned_free.count(key.lo) || owned_free.count(key.hi)) mh.emplace(key, h);
+  // 5. Counters (rebuild() above counted one build too many).
+  c_.step = all.step;
+  c_.time = all.time;
+  c_.rebuilds = all.rebuilds;
+  c_.lost = all.lost;
+  c_.movers_removed = all.movers_removed;
+  ready_ = true;
+}
+
+}  // namespace sid
