@@ -312,6 +312,7 @@ RunConfig load_config(const std::string& path) {
     c.steps = static_cast<std::uint64_t>(*steps);
     c.sim.dt = r.positive("timestep", c.sim.dt);
     c.timestep_line = r.line("timestep");
+    c.timestep_given = run->contains("timestep");
     if (auto s = r.number("skin")) {
       if (!(*s > 0)) r.fail("skin", "must be positive");
       c.sim.skin = *s;
@@ -456,6 +457,7 @@ RunConfig load_config(const std::string& path) {
     }
     p.settle_max_speed = r.non_negative("settle_max_speed", 0);
     p.settle_mean_kinetic = r.non_negative("settle_mean_kinetic", 0);
+    p.settle_unbalanced = r.non_negative("settle_unbalanced", 0);
     if (auto m = r.integer("max_steps")) {
       if (*m < 1) r.fail("max_steps", "must be >= 1");
       p.max_steps = static_cast<std::uint64_t>(*m);

@@ -52,6 +52,7 @@ struct RunConfig {
   std::string wall_species;  // name; empty = first species
   bool skin_given = false;
   int timestep_line = 0;
+  bool timestep_given = false;
 };
 
 // Parses and validates; physical checks that need the particles (time step) are in check_timestep.

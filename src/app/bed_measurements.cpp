@@ -37,6 +37,7 @@ OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double
 SettleState settle_state(const Simulation& sim) {
   SettleState st;
   const ParticleStore& s = sim.store();
+  const double g = sim.settings().gravity.norm();
   for (std::size_t i = 0; i < s.n_owned(); ++i) {
     if (s.frozen(i)) continue;
     const double v2 = s.v[i].squaredNorm();
@@ -45,6 +46,8 @@ SettleState settle_state(const Simulation& sim) {
         0.5 * s.mass[i] * v2 + 0.2 * s.mass[i] * s.radius[i] * s.radius[i] * s.w[i].squaredNorm();
     st.free_count += 1;
     st.vz_sum += s.v[i][2];
+    st.net_force_sum += s.f[i].norm();
+    st.weight_sum += s.mass[i] * g;
   }
   return st;
 }

@@ -18,12 +18,14 @@ struct OverlapBins {
 OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double bin, int bins);
 
 struct SettleState {
-  double max_speed = 0;    // m/s, free owned grains
-  double kinetic_sum = 0;  // J, translational + rotational, free owned grains
-  double free_count = 0;   // number of free owned grains
-  double vz_sum = 0;       // sum of vertical velocities (m/s): a bed still compacting falls as a whole
+  double max_speed = 0;      // m/s, free owned grains
+  double kinetic_sum = 0;    // J, translational + rotational, free owned grains
+  double free_count = 0;     // number of free owned grains
+  double net_force_sum = 0;  // sum of |F_net| (contacts + gravity) of free grains (N)
+  double weight_sum = 0;     // sum of m |g| of free grains (N): static equilibrium has net << weight
+  double vz_sum = 0;         // sum of vertical velocities (m/s): a bed still compacting falls as a whole
 };
-SettleState settle_state(const Simulation& sim);
+SettleState settle_state(const Simulation& sim);  // forces of the last step
 // Free owned grains moving faster than v.
 std::int64_t count_faster(const Simulation& sim, double v);
 

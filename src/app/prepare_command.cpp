@@ -16,6 +16,7 @@
 #include "app/channel_fill.h"
 #include "app/simulation.h"
 #include "decomposition/mpi_slab_exchange.h"
+#include "decomposition/voronoi_parallel.h"
 #include "io/checkpoint.h"
 #include "io/config.h"
 #include "io/liggghts_data.h"
@@ -40,7 +41,7 @@ std::string hms(double s) {
 
 // Global settling indicators (every rank gets them).
 struct GlobalSettle {
-  double max_speed = 0, mean_kinetic = 0, top = 0, mean_vz = 0;
+  double max_speed = 0, mean_kinetic = 0, top = 0, mean_vz = 0, unbalanced = 0;
   std::int64_t free = 0, moving = 0;  // moving: faster than the settling speed limit
 };
 
@@ -130,7 +131,7 @@ int prepare_command(const PrepareOptions& opt) {
         std::max(0.0, 0.4 * height);  // the column top falls about this far (phi 0.39 -> 0.6)
     const double v_check = P.from.empty() ? std::sqrt(speed * speed + 2.0 * g * fall0)
                                           : std::max(0.1, std::sqrt(2.0 * g * r_max));
-    if (cfg.timestep_line == 0)
+    if (!cfg.timestep_given)
       cfg.sim.dt = 0.015 * std::min(min_hertz_contact_time(fill_mt, r_min, cfg.sim.wall_species, v_check),
                                     min_hertz_contact_time(final_mt, r_min, cfg.sim.wall_species, v_check));
     const double dt = cfg.sim.dt;
@@ -139,6 +140,7 @@ int prepare_command(const PrepareOptions& opt) {
     const double m_ref = 4.0 / 3.0 * M_PI * r_max * r_max * r_max * cfg.species.front().density;
     const double v_tol = P.settle_max_speed > 0 ? P.settle_max_speed : 0.02 * std::sqrt(g * r_max);
     const double ke_tol = P.settle_mean_kinetic > 0 ? P.settle_mean_kinetic : 1e-4 * m_ref * g * r_max;
+    const double unbalanced_tol = P.settle_unbalanced > 0 ? P.settle_unbalanced : 0.02;
     const double raft = P.floor_raft > 0 ? P.floor_raft : 1.6 * base_r;
 
     Simulation sim(cfg.sim, P.from.empty() ? fill_mt : final_mt);
@@ -204,6 +206,9 @@ int prepare_command(const PrepareOptions& opt) {
       gs.mean_kinetic = gs.free > 0 ? ke / static_cast<double>(gs.free) : 0.0;
       const double vz = exchange ? exchange->sum_all_double(st.vz_sum) : st.vz_sum;
       gs.mean_vz = gs.free > 0 ? vz / static_cast<double>(gs.free) : 0.0;
+      const double fn = exchange ? exchange->sum_all_double(st.net_force_sum) : st.net_force_sum;
+      const double wt = exchange ? exchange->sum_all_double(st.weight_sum) : st.weight_sum;
+      gs.unbalanced = wt > 0 ? fn / wt : 0.0;
       const std::int64_t mv = count_faster(sim, v_tol);
       gs.moving = exchange ? exchange->sum_all(mv) : mv;
       return gs;
@@ -237,8 +242,8 @@ int prepare_command(const PrepareOptions& opt) {
     auto record = [&](const char* stage, const GlobalSettle& gs) {
       if (root)
         log << stage << "," << sim.counters().step << "," << sim.counters().time << "," << gs.max_speed << ","
-            << gs.mean_kinetic << "," << gs.mean_vz << "," << gs.moving << "," << gs.top << "," << gs.free
-            << "\n";
+            << gs.mean_kinetic << "," << gs.mean_vz << "," << gs.moving << "," << gs.unbalanced << ","
+            << gs.top << "," << gs.free << "\n";
     };
     // Runs n steps, printing progress with an ETA from the stage's expected length.
     auto advance = [&](std::uint64_t n, const char* stage, double expected_total, double done_before) {
@@ -315,14 +320,15 @@ int prepare_command(const PrepareOptions& opt) {
       record("settle", gs);
       // A grain or two may be in flight (splashed during the fill, zeroed every interval): the criterion
       // counts grains above the speed limit instead of taking the single fastest.
-      settled = gs.moving * 50 <= gs.free && gs.mean_kinetic < ke_tol && intervals >= 3;
+      settled = gs.moving * 50 <= gs.free && gs.mean_kinetic < ke_tol && gs.unbalanced < unbalanced_tol &&
+                intervals >= 3;
       if (!quiet)
         std::printf(
             "sid prepare: settle interval %d: max |v| %.3g m/s, %lld grains above %.3g m/s, mean vz %.3g "
             "m/s, "
-            "mean KE %.3g J (limit %.3g)%s\n",
+            "mean KE %.3g J (limit %.3g), unbalanced force %.3g (limit %.3g)%s\n",
             intervals, gs.max_speed, static_cast<long long>(gs.moving), v_tol, gs.mean_vz, gs.mean_kinetic,
-            ke_tol, settled ? "  settled" : "");
+            ke_tol, gs.unbalanced, unbalanced_tol, settled ? "  settled" : "");
       if (settled) break;
       if (settle_steps >= P.max_steps)
         throw std::runtime_error(
@@ -380,6 +386,23 @@ int prepare_command(const PrepareOptions& opt) {
       j["surface_height_m"] = surface - d.lo[2];
     }
     MPI_Bcast(&surface, 1, MPI_DOUBLE, 0, comm);
+    // The packing fraction the paper reports: radical Voronoi cells (Voro++) over the same region.
+    VoronoiPackingOptions vo;
+    vo.h_surface = surface;
+    const double slab_lo = exchange ? exchange->slabs().lo(rank) : d.lo[0];
+    const double slab_hi = exchange ? exchange->slabs().hi(rank) : d.hi[0];
+    const ParallelVoronoi vor = parallel_voronoi_packing(sim.store(), slab_lo, slab_hi, d, comm, vo);
+    if (root) {
+      std::ofstream vf(out / "packing_voronoi.csv");
+      vf.precision(8);
+      vf << "z_lo_m,z_hi_m,z_mid_over_R,phi,cells\n";
+      for (const auto& b : vor.profile.bins)
+        vf << b.z_lo << "," << b.z_hi << "," << (0.5 * (b.z_lo + b.z_hi) - d.lo[2]) / base_r << "," << b.phi
+           << "," << b.count << "\n";
+      j["phi0"] = vor.profile.phi0;
+      j["phi0_voronoi_cells"] = vor.profile.n_phi0;
+      j["voronoi_ghost_width_m"] = vor.ghost_width;
+    }
     // delta0 against the paper's eq. (4) with the measured bulk packing.
     const double bin = 4 * r_max;
     const int nbins = std::max(1, static_cast<int>(std::ceil((surface - d.lo[2]) / bin)));
@@ -390,7 +413,7 @@ int prepare_command(const PrepareOptions& opt) {
     }
     const std::int64_t n_final = static_cast<std::int64_t>(frame.atoms.size());
     if (root) {
-      const double phi = j["phi0_slices"].get<double>();
+      const double phi = j["phi0"].get<double>();
       const Species& s0 = cfg.species.front();
       std::ofstream of(out / "overlap_vs_depth.csv");
       of.precision(8);
@@ -446,6 +469,7 @@ int prepare_command(const PrepareOptions& opt) {
       j["settle_intervals"] = intervals;
       j["final_max_speed_m_per_s"] = gs.max_speed;
       j["final_mean_kinetic_J"] = gs.mean_kinetic;
+      j["final_unbalanced_force"] = gs.unbalanced;
       j["floor_raft_m"] = raft;
       j["wall_time_s"] = wall;
       j["particle_steps_per_second"] = wall > 0 ? particle_steps / wall : 0.0;
