@@ -458,6 +458,7 @@ RunConfig load_config(const std::string& path) {
     p.settle_max_speed = r.non_negative("settle_max_speed", 0);
     p.settle_mean_kinetic = r.non_negative("settle_mean_kinetic", 0);
     p.settle_unbalanced = r.non_negative("settle_unbalanced", 0);
+    p.settle_damping_time = r.non_negative("settle_damping_time", -1);
     if (auto m = r.integer("max_steps")) {
       if (*m < 1) r.fail("max_steps", "must be >= 1");
       p.max_steps = static_cast<std::uint64_t>(*m);

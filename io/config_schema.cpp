@@ -40,8 +40,10 @@ const std::vector<SchemaEntry>& config_schema() {
       {"run", "skin", "float", "m", "max radius / 2",
        "Verlet skin; lists are rebuilt after a move of skin/2"},
       {"run", "initial", "string", "-", "none ([generate] then)",
-       "LIGGGHTS read_data file (atom_style granular) or a text dump with id type x y z radius (density from "
-       "[[species]]), relative to this file"},
+       "LIGGGHTS read_data file (atom_style granular), a text dump with id type x y z radius (density from "
+       "[[species]]), or a sid checkpoint *.h5 (e.g. sid prepare's bed.h5: contact histories and frozen "
+       "flags "
+       "kept), relative to this file"},
       {"run", "final_dump", "string", "-", "final.dump", "LIGGGHTS-style text dump of the final state"},
       {"run", "dump_every", "integer", "steps", "0 (off)",
        "write a frame of trajectory.dump (LIGGGHTS text dump, OVITO-readable) every N steps"},
@@ -88,6 +90,8 @@ const std::vector<SchemaEntry>& config_schema() {
        "settled when the mean kinetic energy per particle stays below this"},
       {"prepare", "settle_unbalanced", "float", "-", "0.02",
        "settled when sum |F_net| / sum m g of the free grains is below this (static balance)"},
+      {"prepare", "settle_damping_time", "float", "s", "0.01",
+       "settle stage: viscous damping F -= gamma v with gamma = m / this (largest grain; 0 = off)"},
       {"prepare", "max_steps", "integer", "steps", "400000", "limit per stage; reaching it is an error"},
       {"prepare", "floor_raft", "float", "m", "1.6 R",
        "grains with centres below floor + this are frozen: the rough floor of the piston runs"},

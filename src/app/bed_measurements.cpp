@@ -3,14 +3,19 @@
 #include <cmath>
 
 #include "decomposition/periodic_images.h"
+#include "physics/force_compute.h"
 
 namespace sid {
 
-OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double bin, int bins) {
+OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double bin, int bins, double x_lo,
+                                   double x_hi) {
   OverlapBins o;
   o.bin = bin;
   o.sum.assign(bins, 0.0);
   o.count.assign(bins, 0.0);
+  o.stress_zz.assign(bins, 0.0);
+  o.x_lo = x_lo;
+  o.x_hi = x_hi;
   const ParticleStore& s = sim.store();
   const NeighborList& nl = sim.neighbors();
   const Domain& d = sim.settings().domain;
@@ -31,6 +36,19 @@ OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double
       o.count[kb] += 1;
     }
   }
+  // Love-Weber stress: sigma_zz V = sum over contacts of f_z l_z (l = branch vector), with the full contact
+  // force of the law (normal spring, tangential spring, rolling, cohesion) as the force pass computes it.
+  for_each_pair_contact(
+      s, nl, d, sim.materials(), sim.settings().dt, [&](std::size_t i, std::size_t j, const Vec3& fi) {
+        const std::size_t lo = s.id[i] < s.id[j] ? i : j;
+        if (lo >= s.n_owned() || (s.frozen(i) && s.frozen(j))) return;
+        const Vec3 pi = image_position(s, i, d), pj = image_position(s, j, d);
+        const double xm = 0.5 * (pi[0] + pj[0]);
+        if (xm < x_lo || xm >= x_hi) return;
+        const int kb = static_cast<int>(std::floor((surface - 0.5 * (pi[2] + pj[2])) / bin));
+        if (kb < 0 || kb >= bins) return;
+        o.stress_zz[kb] += fi[2] * (pi[2] - pj[2]);
+      });
   return o;
 }
 

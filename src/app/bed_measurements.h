@@ -11,11 +11,16 @@ struct OverlapBins {
   double bin = 0;             // depth bin width (m); bin k covers depths [k bin, (k + 1) bin)
   std::vector<double> sum;    // sum of overlaps of touching grain pairs whose midpoint falls in the bin (m)
   std::vector<double> count;  // number of such pairs
+  // Vertical normal stress carried by the grain contacts with midpoints in the bin and in [x_lo, x_hi]:
+  // sum f_z l_z over those contacts (N m, Love-Weber); divide by the bin volume for sigma_zz (Pa).
+  std::vector<double> stress_zz;
+  double x_lo = 0, x_hi = 0;
 };
 
 // Every touching grain pair counted once over all ranks (by the rank owning its lower-id grain); depth is
 // measured down from `surface` (m) at the pair midpoint. Wall contacts are left out (the floor is frozen).
-OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double bin, int bins);
+OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double bin, int bins, double x_lo,
+                                   double x_hi);
 
 struct SettleState {
   double max_speed = 0;      // m/s, free owned grains

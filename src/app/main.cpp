@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   prepare->add_option("-o,--output", pp.output_dir, "output directory (default: ./<config name>)");
   prepare->add_flag("-q,--quiet", pp.quiet, "no progress lines");
+  prepare->add_flag(
+      "--resume", pp.resume,
+      "continue a preparation stopped by SIGTERM/SIGUSR1 from its checkpoint in the output directory");
 
   sid::PredictOptions po;
   CLI::App* predict = sid::add_predict_subcommand(app, po);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -44,6 +45,11 @@ struct GlobalSettle {
   double max_speed = 0, mean_kinetic = 0, top = 0, mean_vz = 0, unbalanced = 0;
   std::int64_t free = 0, moving = 0;  // moving: faster than the settling speed limit
 };
+
+volatile std::sig_atomic_t g_prepare_stop = 0;
+extern "C" void on_prepare_stop(int sig) {
+  g_prepare_stop = sig;
+}
 
 }  // namespace
 
@@ -141,9 +147,41 @@ int prepare_command(const PrepareOptions& opt) {
     const double v_tol = P.settle_max_speed > 0 ? P.settle_max_speed : 0.02 * std::sqrt(g * r_max);
     const double ke_tol = P.settle_mean_kinetic > 0 ? P.settle_mean_kinetic : 1e-4 * m_ref * g * r_max;
     const double unbalanced_tol = P.settle_unbalanced > 0 ? P.settle_unbalanced : 0.02;
+    // Background damping of the settle stage (LIGGGHTS fix viscous, F -= gamma v): a tall bed otherwise rings
+    // in its vertical breathing mode for many zeroing intervals. gamma = m / tau with the largest grain's
+    // mass.
+    const double tau_damp = P.settle_damping_time >= 0 ? P.settle_damping_time : 0.01;
+    const double gamma = tau_damp > 0 ? m_ref / tau_damp : 0.0;
     const double raft = P.floor_raft > 0 ? P.floor_raft : 1.6 * base_r;
 
-    Simulation sim(cfg.sim, P.from.empty() ? fill_mt : final_mt);
+    // A preparation stopped by SIGTERM / SIGUSR1 continues from its stage checkpoint.
+    const fs::path stage_file = out / "prepare_checkpoint.h5";
+    std::string stage = P.from.empty() ? "fill" : "settle";
+    std::uint64_t fill_steps = 0, settle_steps = 0, step_in_block = 0;
+    int intervals = 0;
+    double wall_before = 0;
+    RestartState resumed;
+    if (opt.resume) {
+      CheckpointMeta meta;
+      try {
+        resumed = read_checkpoint(stage_file.string(), comm, &meta);
+      } catch (const CheckpointError& e) {
+        throw ConfigError(std::string(e.what()) +
+                          " (sid prepare --resume needs the stage checkpoint of a stopped "
+                          "preparation in the output directory)");
+      }
+      const nlohmann::json x = nlohmann::json::parse(meta.extra_json);
+      stage = x.at("stage").get<std::string>();
+      fill_steps = x.at("fill_steps").get<std::uint64_t>();
+      settle_steps = x.at("settle_steps").get<std::uint64_t>();
+      step_in_block = x.at("step_in_block").get<std::uint64_t>();
+      intervals = x.at("intervals").get<int>();
+      wall_before = x.at("wall_time_s").get<double>();
+    }
+    g_prepare_stop = 0;
+    std::signal(SIGTERM, on_prepare_stop);
+    std::signal(SIGUSR1, on_prepare_stop);
+    Simulation sim(cfg.sim, stage == "fill" ? fill_mt : final_mt);
     std::unique_ptr<MpiSlabExchange> exchange;
     if (ranks > 1) {
       const double range = 2.0 * r_max + cfg.sim.skin;
@@ -163,10 +201,14 @@ int prepare_command(const PrepareOptions& opt) {
     auto keep = [&](const Vec3& x) { return !exchange || exchange->owns(x); };
     std::int64_t placed = 0;
     FillLattice lat;
-    if (P.from.empty()) {
-      // Enough grains for the target height at the preset's packing (+8 % for the shave).
+    if (P.from.empty())  // enough grains for the target height at the preset's packing (+8 % for the shave)
       lat =
           plan_fill_lattice(d, cfg.species, fractions, P.lattice_spacing, preset_target_phi(P.preset), 1.08);
+    if (opt.resume) {
+      sim.restore(resumed);  // exactly where the stopped preparation was, with the stage's material
+      if (stage == "settle") sim.set_viscous(gamma);
+      placed = static_cast<std::int64_t>(resumed.size());
+    } else if (P.from.empty()) {
       placed = place_fill_lattice(sim, d, lat, cfg.species, fractions, speed, P.seed, keep);
     } else if (from_h5) {
       // The settled bed with its contact histories; the new material and density apply from here on.
@@ -229,10 +271,11 @@ int prepare_command(const PrepareOptions& opt) {
     }
     std::ofstream log;
     if (root) {
-      log.open(out / "prepare_log.csv");
+      log.open(out / "prepare_log.csv", opt.resume ? std::ios::app : std::ios::trunc);
       log.precision(8);
-      log << "stage,step,time_s,max_speed_m_per_s,mean_kinetic_J,mean_vz_m_per_s,moving,top_centre_m,"
-             "grains\n";
+      if (!opt.resume)
+        log << "stage,step,time_s,max_speed_m_per_s,mean_kinetic_J,mean_vz_m_per_s,moving,unbalanced,"
+               "top_centre_m,grains\n";
     }
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
@@ -243,14 +286,17 @@ int prepare_command(const PrepareOptions& opt) {
       if (root)
         log << stage << "," << sim.counters().step << "," << sim.counters().time << "," << gs.max_speed << ","
             << gs.mean_kinetic << "," << gs.mean_vz << "," << gs.moving << "," << gs.unbalanced << ","
-            << gs.top << "," << gs.free << "\n";
+            << gs.top << "," << gs.free << std::endl;  // flushed: the log shows progress of long runs
     };
-    // Runs n steps, printing progress with an ETA from the stage's expected length.
-    auto advance = [&](std::uint64_t n, const char* stage, double expected_total, double done_before) {
+    // Runs up to n steps, printing progress with an ETA from the stage's expected length. Returns the steps
+    // done: fewer than n when a stop signal reached any rank (all ranks stop at the same step).
+    auto advance = [&](std::uint64_t n, const char* stage_name, double expected_total, double done_before) {
       const std::int64_t grains = exchange
                                       ? exchange->sum_all(static_cast<std::int64_t>(sim.store().n_owned()))
                                       : static_cast<std::int64_t>(sim.store().n_owned());
       for (std::uint64_t k = 0; k < n; ++k) {
+        const int sig = g_prepare_stop;
+        if (exchange ? exchange->any(sig != 0) : sig != 0) return k;
         sim.step();
         particle_steps += static_cast<double>(grains);
         ++total_steps;
@@ -260,26 +306,48 @@ int prepare_command(const PrepareOptions& opt) {
           const double el = std::chrono::duration<double>(now - t0).count();
           const double rate = particle_steps / el;
           const double left = std::max(0.0, expected_total - done_before - static_cast<double>(k + 1));
-          std::printf("%s: step %llu  t = %.4g s  %.3g M particle-steps/s  stage ETA %s\n", stage,
+          std::printf("%s: step %llu  t = %.4g s  %.3g M particle-steps/s  stage ETA %s\n", stage_name,
                       static_cast<unsigned long long>(sim.counters().step), sim.counters().time, rate / 1e6,
                       hms(left * grains / rate).c_str());
           std::fflush(stdout);
         }
       }
+      return n;
+    };
+    // On a stop signal: the stage checkpoint, a message, exit code 75.
+    auto stop_here = [&]() {
+      CheckpointMeta meta;
+      meta.config_text = config_echo(cfg);
+      const double wall_now = wall_before + std::chrono::duration<double>(clock::now() - t0).count();
+      meta.extra_json = nlohmann::json{{"command", "prepare"},           {"stage", stage},
+                                       {"fill_steps", fill_steps},       {"settle_steps", settle_steps},
+                                       {"step_in_block", step_in_block}, {"intervals", intervals},
+                                       {"wall_time_s", wall_now}}
+                            .dump();
+      write_checkpoint(stage_file.string(), sim.capture(), meta, comm);
+      if (root)
+        std::cerr << "sid: stop signal received: preparation checkpoint (" << stage << " stage, step "
+                  << sim.counters().step << ") written to " << stage_file.string()
+                  << "; continue with: sid prepare " << opt.config << " -o " << out.string() << " --resume\n";
+      return kPrepareCheckpointed;
     };
 
     // Stage 1: the fill. The column lands when its top has fallen to the bed (top - height at `speed`).
-    sim.setup();
-    std::uint64_t fill_steps = 0;
-    if (P.from.empty()) {
+    if (!opt.resume) sim.setup();
+    if (stage == "fill") {
       const double fall = std::max(0.0, lat.column_top - (d.lo[2] + height));
       // Speed of the last grains reaching the pile, and the time they take to get there.
       const double v_arrive = std::sqrt(speed * speed + 2.0 * g * fall);
       const double expected = 1.5 * (v_arrive - speed) / std::max(g, 1e-12) / dt;
       const std::uint64_t chunk = std::max<std::uint64_t>(50, static_cast<std::uint64_t>(0.002 / dt));
       for (;;) {
-        advance(chunk, "fill", expected, static_cast<double>(fill_steps));
+        const std::uint64_t want = chunk - step_in_block;
+        const std::uint64_t done =
+            advance(want, "fill", expected, static_cast<double>(fill_steps + step_in_block));
+        step_in_block += done;
+        if (done < want) return stop_here();
         fill_steps += chunk;
+        step_in_block = 0;
         const GlobalSettle gs = global();
         record("fill", gs);
         // Landed: fewer than 1 in 100 grains still move faster than a tenth of the arrival speed (a few
@@ -295,6 +363,8 @@ int prepare_command(const PrepareOptions& opt) {
       }
       // Final material, as the decks reset e and eta_r after the pour; then shave to the target height.
       sim.set_materials(final_mt);
+      sim.set_viscous(gamma);
+      stage = "settle";
       if (P.shave) {
         const std::size_t gone = sim.remove_above(d.lo[2] + height);
         const std::int64_t total =
@@ -307,13 +377,17 @@ int prepare_command(const PrepareOptions& opt) {
     }
 
     // Stage 2: settle with the final material; velocities zeroed every zero_every steps until still.
-    std::uint64_t settle_steps = 0;
-    int intervals = 0;
+    if (!opt.resume && !P.from.empty()) sim.set_viscous(gamma);
     bool settled = false;
     GlobalSettle gs;
     while (!settled) {
-      advance(zero_every, "settle", static_cast<double>(zero_every) * std::max(3, intervals + 1),
-              static_cast<double>(settle_steps));
+      const std::uint64_t want = zero_every - step_in_block;
+      const std::uint64_t done =
+          advance(want, "settle", static_cast<double>(zero_every) * std::max(3, intervals + 1),
+                  static_cast<double>(settle_steps + step_in_block));
+      step_in_block += done;
+      if (done < want) return stop_here();
+      step_in_block = 0;
       settle_steps += zero_every;
       ++intervals;
       gs = global();
@@ -339,6 +413,7 @@ int prepare_command(const PrepareOptions& opt) {
     }
 
     // The rough floor: grains in the bottom layer are frozen (the piston runs' floor raft).
+    sim.set_viscous(0.0);
     {
       ParticleStore& s = sim.store();
       for (std::size_t i = 0; i < s.n_owned(); ++i)
@@ -350,7 +425,9 @@ int prepare_command(const PrepareOptions& opt) {
       sim.mark_dirty();
       sim.setup();  // lists, ghosts and forces of the final state, for the overlap measurement
     }
-    const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+    std::signal(SIGTERM, SIG_DFL);
+    std::signal(SIGUSR1, SIG_DFL);
+    const double wall = wall_before + std::chrono::duration<double>(clock::now() - t0).count();
     // The bed with every contact history, for `[run] initial = "bed.h5"` or another `[prepare] from`.
     {
       CheckpointMeta meta;
@@ -406,10 +483,12 @@ int prepare_command(const PrepareOptions& opt) {
     // delta0 against the paper's eq. (4) with the measured bulk packing.
     const double bin = 4 * r_max;
     const int nbins = std::max(1, static_cast<int>(std::ceil((surface - d.lo[2]) / bin)));
-    OverlapBins ob = pair_overlaps_by_depth(sim, surface, bin, nbins);
+    const double mx_lo = d.lo[0] + 0.25 * d.length(0), mx_hi = d.hi[0] - 0.25 * d.length(0);
+    OverlapBins ob = pair_overlaps_by_depth(sim, surface, bin, nbins, mx_lo, mx_hi);
     if (exchange) {
       MPI_Allreduce(MPI_IN_PLACE, ob.sum.data(), nbins, MPI_DOUBLE, MPI_SUM, comm);
       MPI_Allreduce(MPI_IN_PLACE, ob.count.data(), nbins, MPI_DOUBLE, MPI_SUM, comm);
+      MPI_Allreduce(MPI_IN_PLACE, ob.stress_zz.data(), nbins, MPI_DOUBLE, MPI_SUM, comm);
     }
     const std::int64_t n_final = static_cast<std::int64_t>(frame.atoms.size());
     if (root) {
@@ -418,7 +497,8 @@ int prepare_command(const PrepareOptions& opt) {
       std::ofstream of(out / "overlap_vs_depth.csv");
       of.precision(8);
       of << "depth_lo_m,depth_hi_m,depth_mid_over_R,pairs,mean_overlap_m,mean_overlap_over_R,theory_overlap_"
-            "m\n";
+            "m,"
+            "sigma_zz_Pa,overburden_Pa\n";
       nlohmann::json rows = nlohmann::json::array();
       for (int k = 0; k < nbins; ++k) {
         if (ob.count[k] == 0) continue;
@@ -426,9 +506,16 @@ int prepare_command(const PrepareOptions& opt) {
         const double F0 = theory::overburden_force(s0.density, phi, mid, s0.radius, g);
         const double th = theory::paper_initial_overlap(s0.youngs_modulus, s0.poisson_ratio, s0.radius, F0);
         const double mean = ob.sum[k] / ob.count[k];
+        // Vertical stress carried by the contacts (middle half) against the weight above, rho g phi0 depth.
+        const double szz = ob.stress_zz[k] / ((mx_hi - mx_lo) * d.length(1) * bin);
+        const double over = s0.density * g * phi * mid;
         of << k * bin << "," << (k + 1) * bin << "," << mid / base_r << "," << ob.count[k] << "," << mean
-           << "," << mean / base_r << "," << th << "\n";
-        rows.push_back({{"depth_over_R", mid / base_r}, {"mean_overlap_m", mean}, {"theory_m", th}});
+           << "," << mean / base_r << "," << th << "," << szz << "," << over << "\n";
+        rows.push_back({{"depth_over_R", mid / base_r},
+                        {"mean_overlap_m", mean},
+                        {"theory_m", th},
+                        {"sigma_zz_Pa", szz},
+                        {"overburden_Pa", over}});
       }
       j["overlap_vs_depth"] = rows;
       // The prepared bed: data file (types = species order) and a dump with velocities and forces.
@@ -475,6 +562,7 @@ int prepare_command(const PrepareOptions& opt) {
       j["particle_steps_per_second"] = wall > 0 ? particle_steps / wall : 0.0;
       j["lost_grains"] = static_cast<std::int64_t>(placed) - n_final;
       write_json_atomic((out / "summary.json").string(), j);
+      fs::remove(stage_file);  // finished: the stage checkpoint is superseded by bed.h5
       if (!quiet)
         std::printf(
             "sid prepare: %lld grains, phi0 (slices, middle half) = %.4f, surface at %.4g m (%.1f R); "

@@ -77,7 +77,8 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     const std::size_t i = swap ? b : a, j = swap ? a : b;
     std::uint32_t sl = nl.slot[k];
     ContactHistory fresh;
-    const bool touch = canonical_contact(s, i, j, d, mt, dt, update, sl != NeighborList::kNoSlot ? nl.histories[sl] : fresh, out);
+    const bool touch = canonical_contact(s, i, j, d, mt, dt, update,
+                                         sl != NeighborList::kNoSlot ? nl.histories[sl] : fresh, out);
     if (touch) {
       if (sl == NeighborList::kNoSlot) nl.slot[k] = sl = nl.new_slot(fresh);
       nl.touched_pass[sl] = pass;
@@ -195,6 +196,23 @@ void apply_freeze(ParticleStore& s) {
       s.f[i].setZero();
       s.t[i].setZero();
     }
+}
+
+void for_each_pair_contact(const ParticleStore& s, const NeighborList& nl, const Domain& d,
+                           const MaterialTable& mt, double dt,
+                           const std::function<void(std::size_t, std::size_t, const Vec3&)>& f) {
+  ContactOutput out;
+  for (std::size_t r = 0; r + 1 < nl.row_start.size(); ++r) {
+    const std::int32_t a = nl.row_particle[r];
+    for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
+      const std::uint32_t e = nl.partner[k];
+      const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
+      const bool swap = e & NeighborList::kLowerId;
+      const std::size_t i = swap ? b : a, j = swap ? a : b;
+      ContactHistory h = nl.slot[k] != NeighborList::kNoSlot ? nl.histories[nl.slot[k]] : ContactHistory{};
+      if (canonical_contact(s, i, j, d, mt, dt, false, h, out)) f(i, j, out.force_i);
+    }
+  }
 }
 
 }  // namespace sid

@@ -1,6 +1,7 @@
 #pragma once
 // Force passes over a ParticleStore: pairs (Verlet list), movers, walls, gravity, freeze.
 // Pure computation on local data; knows nothing about ranks.
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -33,6 +34,11 @@ class MoverContacts {
 };
 
 void zero_forces(ParticleStore& s);
+// Calls f(i, j, force on i) for every touching listed pair, i the lower id, without updating any history
+// (measurements: contact stress, fabric).
+void for_each_pair_contact(const ParticleStore& s, const NeighborList& nl, const Domain& d,
+                           const MaterialTable& mt, double dt,
+                           const std::function<void(std::size_t, std::size_t, const Vec3&)>& f);
 void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
                          double dt, bool update, ForcePassStats& st);
 // Particles that may touch each wall before the next rebuild (centre within R + skin of the plane).

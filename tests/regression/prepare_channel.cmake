@@ -19,3 +19,8 @@ add_test(NAME prepare.swap
                  ${CMAKE_CURRENT_BINARY_DIR}/prepare swap ${CMAKE_CURRENT_BINARY_DIR}/prepare/medium_64x48_np1)
 set_tests_properties(prepare.swap PROPERTIES LABELS "physics" TIMEOUT 900 FIXTURES_REQUIRED medium_bed
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+add_test(NAME prepare.signal
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/prepare_channel.py $<TARGET_FILE:sid>
+                 ${CMAKE_CURRENT_BINARY_DIR}/prepare_signal signal)
+set_tests_properties(prepare.signal PROPERTIES LABELS "physics" TIMEOUT 600
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -96,28 +96,36 @@ elif MODE == "swap":
     def bulk(a, s):
         d = a["depth_mid_over_R"]
         return a[(d > 10) & (d < s["surface_height_m"] / R - 8)]
-    # Near the surface (depth 4..16 R) the bed is barely confined: every contact keeps its force, so the
-    # overlaps follow Hertz, delta ~ (F / k)^(2/3) ~ E*^(-2/3). Deeper, the lateral stress of the soft bed is
-    # locked in by friction when the grains stiffen (the paper saw the same after its pre-settled swaps), so
-    # only the near-surface layer is a clean test.
+    # Static balance: the vertical contact stress (Love-Weber, middle half) carries the weight above,
+    # sigma_zz = rho g phi0 depth, in the poured bed at every bulk depth; in the swapped bed near the surface
+    # (deeper, the expansion of the stiffened bed is held by friction on the end walls: locked-in stress,
+    # which the paper also saw after its pre-settled swaps).
     def layer(a, lo, hi):
         d = a["depth_mid_over_R"]
         return a[(d > lo) & (d < hi)]
+    b0 = bulk(a0, s0)
+    q0 = b0["sigma_zz_Pa"] / b0["overburden_Pa"]
     t0, t1 = layer(a0, 4, 16), layer(a1, 4, 16)
+    q1 = t1["sigma_zz_Pa"] / t1["overburden_Pa"]
+    print(f"sigma_zz / overburden: poured bed {q0.min():.3f} .. {q0.max():.3f} (10 R .. floor - 8 R), "
+          f"swapped bed {q1.min():.3f} .. {q1.max():.3f} (4 .. 16 R)")
+    if not (0.9 < q0.min() and q0.max() < 1.1) or not (0.85 < q1.min() and q1.max() < 1.15):
+        sys.exit("FAIL: the settled beds do not carry their weight (not in static balance)")
+    # Hertz near the surface: with the same load per contact, delta ~ E*^(-2/3); the load per contact grows
+    # as the stiffer bed keeps fewer contacts, so delta ~ (sigma / N)^(2/3) / k^(2/3).
     ratio = np.median(t1["mean_overlap_m"] / t0["mean_overlap_m"])
-    expect = 10 ** (-2 / 3)
+    expect = np.median(10 ** (-2 / 3) * (t0["pairs"] / t1["pairs"] * t1["sigma_zz_Pa"] / t0["sigma_zz_Pa"]) ** (2 / 3))
     deep = np.median(bulk(a1, s1)["mean_overlap_m"] / bulk(a1, s1)["theory_overlap_m"])
-    print(f"swap E 5 -> 50 MPa: near-surface overlap ratio {ratio:.4f} (Hertz {expect:.4f}); "
-          f"phi0 {s0['phi0']:.4f} -> {s1['phi0']:.4f}; {s1['settle_steps']} settle steps; "
-          f"deep overlap / eq. 4 after the swap {deep:.2f} (locked-in lateral stress)")
-    if abs(ratio / expect - 1) > 0.15:
-        sys.exit("FAIL: near-surface overlaps did not scale as E^(-2/3)")
+    print(f"swap E 5 -> 50 MPa: near-surface overlap ratio {ratio:.4f} (Hertz with the measured load per contact "
+          f"{expect:.4f}, same contacts {10 ** (-2 / 3):.4f}); phi0 {s0['phi0']:.4f} -> {s1['phi0']:.4f}; "
+          f"{s1['settle_steps']} settle steps; deep overlap / eq. 4 after the swap {deep:.2f}")
+    if abs(ratio / expect - 1) > 0.15:  # mean overlaps: the force distribution widens a little when stiffened
+        sys.exit("FAIL: near-surface overlaps do not follow Hertz")
     if abs(s1["phi0"] - s0["phi0"]) > 0.01:
         sys.exit("FAIL: the resettle changed the packing by more than 1 %")
     if s1["final_unbalanced_force"] > 0.02:
         sys.exit("FAIL: the resettled bed is not in static balance")
     # The poured bed against the paper's eq. 4: delta0 = (F0 / k)^(2/3), F0 = rho phi z pi R^2 g.
-    b0 = bulk(a0, s0)
     r = b0["mean_overlap_m"] / b0["theory_overlap_m"]
     slope = np.polyfit(np.log(b0["depth_mid_over_R"]), np.log(b0["mean_overlap_m"]), 1)[0]
     print(f"poured bed: measured / eq. 4 = {r.min():.2f} .. {r.max():.2f} over depths 10 R .. floor - 8 R; "
