@@ -565,10 +565,11 @@ int prepare_command(const PrepareOptions& opt) {
       fs::remove(stage_file);  // finished: the stage checkpoint is superseded by bed.h5
       if (!quiet)
         std::printf(
-            "sid prepare: %lld grains, phi0 (slices, middle half) = %.4f, surface at %.4g m (%.1f R); "
-            "%llu steps in %s; results in %s\n",
-            static_cast<long long>(n_final), phi, surface - d.lo[2], (surface - d.lo[2]) / base_r,
-            static_cast<unsigned long long>(total_steps), hms(wall).c_str(), out.string().c_str());
+            "sid prepare: %lld grains, Voronoi phi0 (middle half) = %.4f (slices %.4f), surface at %.4g m "
+            "(%.1f R); %llu steps in %s; results in %s\n",
+            static_cast<long long>(n_final), phi, j["phi0_slices"].get<double>(), surface - d.lo[2],
+            (surface - d.lo[2]) / base_r, static_cast<unsigned long long>(total_steps), hms(wall).c_str(),
+            out.string().c_str());
     }
     return 0;
   } catch (const ConfigError& e) {

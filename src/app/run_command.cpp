@@ -199,7 +199,6 @@ int run_command(const RunOptions& opt) {
       s.remove_owned(foreign);
     }
     // [[set]] acts on a fresh start (a resumed run already carries its effect).
-    if (!resuming && !cfg.sets.empty() && !restart_file.empty()) sim.mark_dirty();
     for (const SetOp& op : resuming ? std::vector<SetOp>{} : cfg.sets)
       for (std::size_t i = 0; i < s.n_owned(); ++i) {
         if (!selected(op, s.id[i], s.x[i])) continue;
@@ -266,9 +265,12 @@ int run_command(const RunOptions& opt) {
       }
       return path.string();
     };
-    // A resumed run and an untouched checkpointed bed continue as they are; anything else starts with the
-    // LIGGGHTS setup pass (lists, ghosts, t = 0 forces).
-    if (!resuming && (restart_file.empty() || !cfg.sets.empty())) sim.setup();
+    // A resumed run continues exactly where it stopped; a new run (also one starting from a checkpointed bed,
+    // whose contact histories carry over) begins with the LIGGGHTS setup pass: lists, ghosts, t = 0 forces.
+    if (!resuming) {
+      sim.mark_dirty();
+      sim.setup();
+    }
     std::ofstream thermo;
     if (root) {
       thermo.open(out / "thermo.csv", resuming ? std::ios::app : std::ios::trunc);

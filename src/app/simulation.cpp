@@ -23,10 +23,17 @@ Simulation::Simulation(SimulationSettings settings, MaterialTable materials)
 
 void Simulation::add_particle(std::int64_t id, int species, double radius, double density, const Vec3& x,
                               const Vec3& v, const Vec3& w, bool frozen) {
+  save_histories_once();
   if (store_.n_ghost() != 0) store_.clear_ghosts();
   const double m = 4.0 / 3.0 * M_PI * radius * radius * radius * density;
   store_.add_owned(id, species, radius, m, x, v, w, frozen ? kFrozen : 0);
   ready_ = false;
+}
+
+void Simulation::save_histories_once() {
+  if (histories_saved_ || nl_.row_start.empty()) return;
+  nl_.save_histories(store_);
+  histories_saved_ = true;
 }
 
 void Simulation::set_materials(MaterialTable mt) {
@@ -51,11 +58,7 @@ void Simulation::zero_velocities() {
 }
 
 std::size_t Simulation::remove_above(double z) {
-  // Pair histories are saved by id now: the removal below invalidates the list's particle indices.
-  if (!histories_saved_ && !nl_.row_start.empty()) {
-    nl_.save_histories(store_);
-    histories_saved_ = true;
-  }
+  save_histories_once();  // by id: the removal below invalidates the list's particle indices
   if (store_.n_ghost() != 0) store_.clear_ghosts();
   std::vector<std::size_t> gone;
   for (std::size_t i = 0; i < store_.n_owned(); ++i)
@@ -72,6 +75,7 @@ double Simulation::max_radius() const {
 }
 
 void Simulation::setup() {
+  save_histories_once();  // the list still indexes the ghosts cleared next
   if (store_.n_ghost() != 0) store_.clear_ghosts();
   for (std::size_t i = 0; i < store_.n_owned(); ++i) {
     std::uint8_t& fl = store_.flags[i];

@@ -104,6 +104,8 @@ class Simulation {
 
  private:
   void rebuild();
+  // Saves the pair histories by id before the store changes under the list (ghosts cleared, grains removed).
+  void save_histories_once();
   void compute_forces(bool update);
   bool needs_rebuild() const;
   void check_lost();

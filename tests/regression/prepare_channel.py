@@ -133,5 +133,41 @@ elif MODE == "swap":
     if not (0.6 < r.min() and r.max() < 1.6) or not 0.45 < slope < 0.8:
         sys.exit("FAIL: delta0(z) of the poured bed far from the paper's eq. 4")
     print("PASS")
+elif MODE == "signal":
+    # SIGTERM during the fill and SIGUSR1 during the settle: exit 75 with a stage checkpoint each time, and
+    # `--resume` ends with the bed an uninterrupted preparation makes, bit for bit.
+    import signal
+    import time
+    cfg = '[prepare]\npreset = "medium"\nsize_in_radii = [32, 16, 24]\n[run]\nprogress_seconds = 30\n'
+    for name in ("straight", "stopped"):
+        shutil.rmtree(name, ignore_errors=True)
+        open(f"{name}.toml", "w").write(cfg)
+    run(["prepare", "straight.toml", "-q"])
+    ref = json.load(open("straight/summary.json"))
+    stops = 0
+    for sig, stage in ((signal.SIGTERM, "fill"), (signal.SIGUSR1, "settle")):
+        args = [SID, "prepare", "stopped.toml", "-q"] + (["--resume"] if stops else [])
+        p = subprocess.Popen(args, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        t0 = time.time()
+        log = "stopped/prepare_log.csv"
+        # Wait until the wanted stage shows in the (flushed) log.
+        while time.time() - t0 < 120 and p.poll() is None:
+            rows = [r for r in open(log).read().split("\n")[1:] if r] if os.path.exists(log) else []
+            if rows and rows[-1].startswith(stage + ","):
+                break
+            time.sleep(0.05)
+        os.kill(p.pid, sig)
+        out, err = p.communicate(timeout=120)
+        if p.returncode != 75 or "preparation checkpoint (" + stage not in err:
+            sys.exit(f"FAIL: {signal.Signals(sig).name} in the {stage} stage -> rc {p.returncode}\n{out}\n{err}")
+        print(f"ok: {signal.Signals(sig).name} in the {stage} stage -> exit 75:", err.strip().splitlines()[-1][:100])
+        stops += 1
+    run(["prepare", "stopped.toml", "-q", "--resume"])
+    if os.path.exists("stopped/prepare_checkpoint.h5"):
+        sys.exit("FAIL: the stage checkpoint was not removed after the preparation finished")
+    if open("straight/bed.dump").read() != open("stopped/bed.dump").read():
+        sys.exit("FAIL: the resumed preparation ended in another bed")
+    print(f"ok: resumed twice, bed identical to the uninterrupted one ({ref['grains']} grains, phi0 {ref['phi0']:.4f})")
+    print("PASS")
 else:
     sys.exit("unknown mode " + MODE)
