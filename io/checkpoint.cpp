@@ -41,6 +41,22 @@ void attr(hid_t obj, const char* name, hid_t type, const T& v) {
   H a(need_id(H5Acreate2(obj, name, type, sp, H5P_DEFAULT, H5P_DEFAULT), name), H5Aclose);
   need(H5Awrite(a, type, &v), name);
 }
+void vec_attr(hid_t obj, const char* name, const Vec3& v) {
+  const hsize_t three = 3;
+  const double a[3] = {v[0], v[1], v[2]};
+  H sp(H5Screate_simple(1, &three, nullptr), H5Sclose);
+  H at(need_id(H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT), name), H5Aclose);
+  need(H5Awrite(at, H5T_NATIVE_DOUBLE, a), name);
+}
+Vec3 read_vec_attr(hid_t obj, const char* name, const std::string& path) {
+  if (H5Aexists(obj, name) <= 0)
+    throw CheckpointError(path + ": attribute " + std::string(name) + " is missing");
+  H at(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  double a[3] = {0, 0, 0};
+  if (at < 0 || H5Aread(at, H5T_NATIVE_DOUBLE, a) < 0)
+    throw CheckpointError(path + ": attribute " + std::string(name) + " unreadable");
+  return Vec3(a[0], a[1], a[2]);
+}
 void string_attr(hid_t obj, const char* name, const std::string& value) {
   H t(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(t, std::max<std::size_t>(1, value.size()));
@@ -238,6 +254,8 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     string_attr(f, "sid_version", "0.1.0");
     attr(f, "particles", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
     attr(f, "walls", H5T_NATIVE_INT, st.n_walls);
+    vec_attr(f, "box_lo", st.box_lo);
+    vec_attr(f, "box_hi", st.box_hi);
     attr(f, "step", H5T_NATIVE_UINT64, st.step);
     attr(f, "time", H5T_NATIVE_DOUBLE, st.time);
     attr(f, "rebuilds", H5T_NATIVE_UINT64, st.rebuilds);
@@ -294,6 +312,8 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
   RestartState st;
   const auto n = read_attr<std::uint64_t>(f, "particles", H5T_NATIVE_UINT64, path);
   st.n_walls = read_attr<int>(f, "walls", H5T_NATIVE_INT, path);
+  st.box_lo = read_vec_attr(f, "box_lo", path);
+  st.box_hi = read_vec_attr(f, "box_hi", path);
   st.step = read_attr<std::uint64_t>(f, "step", H5T_NATIVE_UINT64, path);
   st.time = read_attr<double>(f, "time", H5T_NATIVE_DOUBLE, path);
   st.rebuilds = read_attr<std::uint64_t>(f, "rebuilds", H5T_NATIVE_UINT64, path);

@@ -30,6 +30,7 @@ struct RestartState {
   // Contacts: every pair history once, every mover-contact history once.
   std::vector<PairRecord> pairs;
   std::vector<std::pair<PairKey, ContactHistory>> movers;
+  Vec3 box_lo = Vec3::Zero(), box_hi = Vec3::Zero();  // the domain box (runs starting from a bed use it)
   // Counters.
   std::uint64_t step = 0, rebuilds = 0, lost = 0, movers_removed = 0;
   double time = 0;

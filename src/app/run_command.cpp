@@ -109,6 +109,11 @@ int run_command(const RunOptions& opt) {
       }
     }
     if (!restart_file.empty()) {
+      for (int a = 0; a < 3; ++a)  // the bed's box unless [domain] gives the size
+        if (!cfg.box_given[a]) {
+          cfg.sim.domain.lo[a] = restart.box_lo[a];
+          cfg.sim.domain.hi[a] = restart.box_hi[a];
+        }
       if (!resuming) {  // a prepared bed starts a new run: its histories stay, its clock restarts
         restart.step = 0;
         restart.time = 0;

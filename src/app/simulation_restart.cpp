@@ -45,6 +45,8 @@ RestartState Simulation::capture() const {
   }
   // Mover contacts live on the rank owning the free grain (MoverContacts only meets owned grains).
   for (const auto& [key, h] : movers_.histories()) st.movers.emplace_back(key, h);
+  st.box_lo = settings_.domain.lo;
+  st.box_hi = settings_.domain.hi;
   st.step = c_.step;
   st.time = c_.time;
   st.rebuilds = c_.rebuilds;

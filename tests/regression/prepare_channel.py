@@ -80,6 +80,21 @@ if MODE == "preset":
     n_data = int(open(f"{name}/bed.data").read().split("\n")[2].split()[0])
     if n_data != s["grains"]:
         sys.exit("FAIL: bed.data grain count differs")
+    # The bed is reusable: a piston run starts from bed.h5 (box, histories and the frozen raft come with it).
+    if preset == "medium" and np_ == 1:
+        with open("from_bed.toml", "w") as f:
+            f.write(f'[run]\ninitial = "{os.path.abspath(name)}/bed.h5"\nsteps = 300\n'
+                    "[[set]]\nregion = [-1, 0.0025, -1, 1, -1, 1]\nvelocity = [1.0, 0.0, 0.0]\n")
+        run(["run", "from_bed.toml", "-q"])
+        from sidtest import read_dump
+        a, b = read_dump(f"{name}/bed.dump"), read_dump("from_bed/final.dump")
+        if a.shape != b.shape:
+            sys.exit("FAIL: the run from bed.h5 lost grains")
+        frozen = (a[:, 4] < 1.6 * R) & (a[:, 2] > 0.0025)  # the raft outside the piston strip
+        if not (a[frozen, 2:5] == b[frozen, 2:5]).all():
+            sys.exit("FAIL: the floor raft moved in the run from bed.h5 (frozen flags lost)")
+        moved = np.abs(b[~frozen, 2] - a[~frozen, 2]).max()
+        print(f"ok: run from bed.h5: raft fixed, grains moved up to {moved:.3g} m after the piston started")
     print("PASS")
 elif MODE == "swap":
     bed = os.path.abspath(os.path.join(sys.argv[4], "bed.h5"))
