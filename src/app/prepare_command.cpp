@@ -170,13 +170,19 @@ int prepare_command(const PrepareOptions& opt) {
                           " (sid prepare --resume needs the stage checkpoint of a stopped "
                           "preparation in the output directory)");
       }
-      const nlohmann::json x = nlohmann::json::parse(meta.extra_json);
-      stage = x.at("stage").get<std::string>();
-      fill_steps = x.at("fill_steps").get<std::uint64_t>();
-      settle_steps = x.at("settle_steps").get<std::uint64_t>();
-      step_in_block = x.at("step_in_block").get<std::uint64_t>();
-      intervals = x.at("intervals").get<int>();
-      wall_before = x.at("wall_time_s").get<double>();
+      try {
+        const nlohmann::json x = nlohmann::json::parse(meta.extra_json);
+        stage = x.at("stage").get<std::string>();
+        fill_steps = x.at("fill_steps").get<std::uint64_t>();
+        settle_steps = x.at("settle_steps").get<std::uint64_t>();
+        step_in_block = x.at("step_in_block").get<std::uint64_t>();
+        intervals = x.at("intervals").get<int>();
+        wall_before = x.at("wall_time_s").get<double>();
+      } catch (const nlohmann::json::exception&) {
+        throw ConfigError(stage_file.string() + ": not a sid prepare stage checkpoint (no stage record)");
+      }
+      if (stage != "fill" && stage != "settle")
+        throw ConfigError(stage_file.string() + ": unknown preparation stage '" + stage + "'");
     }
     g_prepare_stop = 0;
     std::signal(SIGTERM, on_prepare_stop);
