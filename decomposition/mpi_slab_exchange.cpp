@@ -289,4 +289,14 @@ void MpiSlabExchange::forward(ParticleStore& s, double dt) {
   for (const std::int32_t g : mover_ghosts_) s.x[g] += dt * s.v[g];
 }
 
+std::unique_ptr<MpiSlabExchange> MpiSlabExchange::channel(MPI_Comm comm, const Domain& d, double range,
+                                                          int n_walls, const RebalancePolicy& policy) {
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  const SlabGeometry geo{d.lo[0], d.hi[0], range, range, d.periodic[0]};
+  auto ex = std::make_unique<MpiSlabExchange>(comm, SlabDecomposition::uniform(geo, ranks), n_walls);
+  ex->set_policy(policy);
+  return ex;
+}
+
 }  // namespace sid

@@ -3,6 +3,7 @@
 // allgather of the (few) kinematic movers per rebuild, allreduce for global decisions.
 #include <mpi.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,10 @@ namespace sid {
 class MpiSlabExchange final : public DomainExchange {
  public:
   MpiSlabExchange(MPI_Comm comm, SlabDecomposition slabs, int n_walls);
+  // The channel cut into one slab per rank along x, faces snapped to columns one interaction range (pair
+  // cutoff + skin) wide, rebalanced by `policy`. Throws std::invalid_argument when the channel is too short.
+  static std::unique_ptr<MpiSlabExchange> channel(MPI_Comm comm, const Domain& d, double range, int n_walls,
+                                                  const RebalancePolicy& policy);
 
   int rank() const override { return rank_; }
   int size() const override { return size_; }

@@ -470,7 +470,7 @@ RunConfig load_config(const std::string& path) {
       if (!std::filesystem::exists(q)) r.fail("from", "file not found: " + q.string());
       p.from = q.string();
     }
-    p.shave = r.boolean("shave").value_or(!p.from.empty() ? false : true);
+    p.shave = r.boolean("shave").value_or(p.from.empty());
     r.finish();
     if (c.generate || !c.initial.empty())
       throw ConfigError(path +

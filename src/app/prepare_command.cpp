@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +14,9 @@
 #include "analysis/slice_packing.h"
 #include "app/bed_measurements.h"
 #include "app/channel_fill.h"
+#include "app/format_duration.h"
 #include "app/simulation.h"
+#include "app/stop_signal.h"
 #include "decomposition/mpi_slab_exchange.h"
 #include "decomposition/voronoi_parallel.h"
 #include "io/checkpoint.h"
@@ -32,24 +33,11 @@ namespace {
 
 constexpr double kBaseRadius = 1.25e-3;  // the paper's base grain; fill speeds scale with R / kBaseRadius
 
-std::string hms(double s) {
-  if (!std::isfinite(s) || s < 0) return "--:--:--";
-  const long t = static_cast<long>(s + 0.5);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
-  return buf;
-}
-
 // Global settling indicators (every rank gets them).
 struct GlobalSettle {
   double max_speed = 0, mean_kinetic = 0, top = 0, mean_vz = 0, unbalanced = 0;
   std::int64_t free = 0, moving = 0;  // moving: faster than the settling speed limit
 };
-
-volatile std::sig_atomic_t g_prepare_stop = 0;
-extern "C" void on_prepare_stop(int sig) {
-  g_prepare_stop = sig;
-}
 
 }  // namespace
 
@@ -184,24 +172,21 @@ int prepare_command(const PrepareOptions& opt) {
       if (stage != "fill" && stage != "settle")
         throw ConfigError(stage_file.string() + ": unknown preparation stage '" + stage + "'");
     }
-    g_prepare_stop = 0;
-    std::signal(SIGTERM, on_prepare_stop);
-    std::signal(SIGUSR1, on_prepare_stop);
+    catch_stop_signals(true);
     Simulation sim(cfg.sim, stage == "fill" ? fill_mt : final_mt);
     std::unique_ptr<MpiSlabExchange> exchange;
     if (ranks > 1) {
-      const double range = 2.0 * r_max + cfg.sim.skin;
-      SlabGeometry geo{d.lo[0], d.hi[0], range, range, d.periodic[0]};
+      // rebalance_every = 0 switches both triggers off.
+      const RebalancePolicy policy = cfg.rebalance_every > 0
+                                         ? RebalancePolicy{cfg.rebalance_every, cfg.rebalance_imbalance}
+                                         : RebalancePolicy{0, 0.0};
       try {
-        exchange = std::make_unique<MpiSlabExchange>(comm, SlabDecomposition::uniform(geo, ranks),
-                                                     static_cast<int>(cfg.sim.walls.size()));
+        exchange = MpiSlabExchange::channel(comm, d, 2.0 * r_max + cfg.sim.skin,
+                                            static_cast<int>(cfg.sim.walls.size()), policy);
       } catch (const std::invalid_argument& e) {
         throw ConfigError(std::string("cannot split the channel over ") + std::to_string(ranks) +
                           " ranks: " + e.what());
       }
-      exchange->set_policy(cfg.rebalance_every > 0
-                               ? RebalancePolicy{cfg.rebalance_every, cfg.rebalance_imbalance}
-                               : RebalancePolicy{0, 0.0});
       sim.set_exchange(exchange.get());
     }
     auto keep = [&](const Vec3& x) { return !exchange || exchange->owns(x); };
@@ -301,8 +286,7 @@ int prepare_command(const PrepareOptions& opt) {
                                       ? exchange->sum_all(static_cast<std::int64_t>(sim.store().n_owned()))
                                       : static_cast<std::int64_t>(sim.store().n_owned());
       for (std::uint64_t k = 0; k < n; ++k) {
-        const int sig = g_prepare_stop;
-        if (exchange ? exchange->any(sig != 0) : sig != 0) return k;
+        if (stop_requested(exchange.get(), sim.counters().step)) return k;
         sim.step();
         particle_steps += static_cast<double>(grains);
         ++total_steps;
@@ -431,8 +415,7 @@ int prepare_command(const PrepareOptions& opt) {
       sim.mark_dirty();
       sim.setup();  // lists, ghosts and forces of the final state, for the overlap measurement
     }
-    std::signal(SIGTERM, SIG_DFL);
-    std::signal(SIGUSR1, SIG_DFL);
+    catch_stop_signals(false);
     const double wall = wall_before + std::chrono::duration<double>(clock::now() - t0).count();
     // The bed with every contact history, for `[run] initial = "bed.h5"` or another `[prepare] from`.
     {

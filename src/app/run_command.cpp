@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,8 +12,10 @@
 #include <sstream>
 
 #include "app/diagnostics.h"
+#include "app/format_duration.h"
 #include "app/generators.h"
 #include "app/simulation.h"
+#include "app/stop_signal.h"
 #include "decomposition/mpi_slab_exchange.h"
 #include "io/checkpoint.h"
 #include "io/config.h"
@@ -37,20 +38,6 @@ bool selected(const SetOp& op, std::int64_t id, const Vec3& x) {
       if (x[a] < b[2 * a] || x[a] > b[2 * a + 1]) return false;
   }
   return true;
-}
-
-std::string hms(double s) {
-  if (!std::isfinite(s) || s < 0) return "--:--:--";
-  const long t = static_cast<long>(s + 0.5);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
-  return buf;
-}
-
-// Set by SIGTERM / SIGUSR1 (Slurm's --signal); the step loop turns it into a collective stop.
-volatile std::sig_atomic_t g_stop_signal = 0;
-extern "C" void on_stop_signal(int sig) {
-  g_stop_signal = sig;
 }
 
 }  // namespace
@@ -79,9 +66,7 @@ int run_command(const RunOptions& opt) {
                        : opt.output_dir.empty() ? fs::path(fs::path(opt.config).stem().string())
                                                 : fs::path(opt.output_dir);
   // From here on a SIGTERM / SIGUSR1 is turned into a checkpoint at the next step boundary.
-  g_stop_signal = 0;
-  std::signal(SIGTERM, on_stop_signal);
-  std::signal(SIGUSR1, on_stop_signal);
+  catch_stop_signals(true);
   try {
     // A checkpoint to start from: the newest readable one of a resumed run (damaged ones are reported and
     // skipped, so the previous checkpoint is used), or [run] initial = "*.h5".
@@ -162,19 +147,17 @@ int run_command(const RunOptions& opt) {
     // Slabs along x, one per rank; faces snap to columns one pair cutoff + skin wide.
     std::unique_ptr<MpiSlabExchange> exchange;
     if (ranks > 1) {
-      const double range = 2.0 * r_max + cfg.sim.skin;
-      SlabGeometry geo{cfg.sim.domain.lo[0], cfg.sim.domain.hi[0], range, range, cfg.sim.domain.periodic[0]};
+      // rebalance_every = 0 switches both triggers off.
+      const RebalancePolicy policy = cfg.rebalance_every > 0
+                                         ? RebalancePolicy{cfg.rebalance_every, cfg.rebalance_imbalance}
+                                         : RebalancePolicy{0, 0.0};
       try {
-        exchange = std::make_unique<MpiSlabExchange>(comm, SlabDecomposition::uniform(geo, ranks),
-                                                     static_cast<int>(cfg.sim.walls.size()));
+        exchange = MpiSlabExchange::channel(comm, cfg.sim.domain, 2.0 * r_max + cfg.sim.skin,
+                                            static_cast<int>(cfg.sim.walls.size()), policy);
       } catch (const std::invalid_argument& e) {
         throw ConfigError(std::string("cannot split the domain over ") + std::to_string(ranks) +
                           " ranks: " + e.what());
       }
-      // rebalance_every = 0 switches both triggers off.
-      exchange->set_policy(cfg.rebalance_every > 0
-                               ? RebalancePolicy{cfg.rebalance_every, cfg.rebalance_imbalance}
-                               : RebalancePolicy{0, 0.0});
       sim.set_exchange(exchange.get());
     }
     if (!restart_file.empty()) {
@@ -327,16 +310,14 @@ int run_command(const RunOptions& opt) {
           sim.counters().step < cfg.steps)
         checkpoint();
       // Every rank stops at the same step boundary, whichever of them got the signal.
-      const int sig = g_stop_signal;
-      if (exchange ? exchange->any(sig != 0) : sig != 0) {
+      if (stop_requested(exchange.get(), sim.counters().step)) {
         if (traj) std::fclose(traj);
         thermo.flush();
         const std::string path = checkpoint();
         if (root)
           std::cerr << "sid: stop signal received: checkpoint at step " << sim.counters().step
                     << " written to " << path << "; continue with: sid run --resume " << out.string() << "\n";
-        std::signal(SIGTERM, SIG_DFL);
-        std::signal(SIGUSR1, SIG_DFL);
+        catch_stop_signals(false);
         return kExitCheckpointed;
       }
       const auto now = clock::now();
@@ -351,8 +332,7 @@ int run_command(const RunOptions& opt) {
         std::fflush(stdout);
       }
     }
-    std::signal(SIGTERM, SIG_DFL);
-    std::signal(SIGUSR1, SIG_DFL);
+    catch_stop_signals(false);
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     if (traj && std::fclose(traj) != 0) throw std::runtime_error("trajectory.dump: write failed");
     const std::string final_checkpoint = checkpoint();  // the end state, to extend the run or reuse the bed

@@ -74,9 +74,7 @@ double Simulation::max_radius() const {
   return r;
 }
 
-void Simulation::setup() {
-  save_histories_once();  // the list still indexes the ghosts cleared next
-  if (store_.n_ghost() != 0) store_.clear_ghosts();
+void Simulation::classify_and_size() {
   for (std::size_t i = 0; i < store_.n_owned(); ++i) {
     std::uint8_t& fl = store_.flags[i];
     fl &= static_cast<std::uint8_t>(~kMover);
@@ -92,6 +90,12 @@ void Simulation::setup() {
         << " m) must be at least twice the pair cutoff + skin (" << 2 * range_ << " m)";
       throw std::invalid_argument(m.str());
     }
+}
+
+void Simulation::setup() {
+  save_histories_once();  // the list still indexes the ghosts cleared next
+  if (store_.n_ghost() != 0) store_.clear_ghosts();
+  classify_and_size();
   rebuild();
   compute_forces(false);
   ready_ = true;

@@ -104,6 +104,8 @@ class Simulation {
 
  private:
   void rebuild();
+  // Marks kinematic movers (frozen with a velocity), sets the interaction range, checks periodic lengths.
+  void classify_and_size();
   // Saves the pair histories by id before the store changes under the list (ghosts cleared, grains removed).
   void save_histories_once();
   void compute_forces(bool update);

@@ -68,13 +68,7 @@ void Simulation::restore(const RestartState& all) {
     store_.add_owned(all.id[i], all.species[i], all.radius[i], all.mass[i], all.x_build[i], all.v[i],
                      all.w[i], all.flags[i]);
   }
-  for (std::size_t i = 0; i < store_.n_owned(); ++i) {
-    std::uint8_t& fl = store_.flags[i];
-    fl &= static_cast<std::uint8_t>(~kMover);
-    if ((fl & kFrozen) && !store_.v[i].isZero(0)) fl |= kMover;
-  }
-  const double r_max = ex_ ? ex_->max_all(max_radius()) : max_radius();
-  range_ = 2.0 * r_max + settings_.skin;
+  classify_and_size();
   // 2. Replay the build: same owners, order, ghosts, images, lists and wall candidates as the original.
   rebuild();
   // 3. Current state of every owned particle and ghost (a ghost is an exact copy of its owner).
