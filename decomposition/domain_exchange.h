@@ -14,7 +14,7 @@
 namespace sid {
 
 using SavedHistories = std::vector<std::pair<PairKey, ContactHistory>>;  // sorted by key
-using MoverHistories = std::map<PairKey, ContactHistory>;
+using MoverHistories = std::map<PairKey, TrackedHistory>;
 
 class DomainExchange {
  public:

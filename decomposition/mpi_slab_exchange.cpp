@@ -22,6 +22,7 @@ struct ParticleRecord {
 struct HistoryRecord {
   PairKey key;
   ContactHistory h;
+  std::uint32_t last_pass;  // mover contacts: the last pass that touched (pass numbers agree on all ranks)
 };
 
 ParticleRecord record_of(const ParticleStore& s, std::size_t i) {
@@ -127,19 +128,20 @@ void MpiSlabExchange::migrate(ParticleStore& s, SavedHistories& saved, MoverHist
     gone.push_back(i);
   }
   // Every history that involves a leaving particle travels with it (to both destinations if both leave).
-  auto route = [](const PairKey& key, const ContactHistory& h, const std::map<std::int64_t, int>& who,
-                  std::vector<std::vector<HistoryRecord>>& dst) {
+  auto route = [](const PairKey& key, const ContactHistory& h, std::uint32_t last_pass,
+                  const std::map<std::int64_t, int>& who, std::vector<std::vector<HistoryRecord>>& dst) {
     auto a = who.find(key.lo), b = who.find(key.hi);
-    if (a != who.end()) dst[a->second].push_back({key, h});
-    if (b != who.end() && (a == who.end() || b->second != a->second)) dst[b->second].push_back({key, h});
+    if (a != who.end()) dst[a->second].push_back({key, h, last_pass});
+    if (b != who.end() && (a == who.end() || b->second != a->second))
+      dst[b->second].push_back({key, h, last_pass});
   };
   if (!leaving.empty()) {
-    for (const auto& [key, h] : saved) route(key, h, leaving, out_hist);
+    for (const auto& [key, h] : saved) route(key, h, 0, leaving, out_hist);
     // A mover's contact history lives with the free particle it touches, never with the mover.
     for (auto it = movers.begin(); it != movers.end();) {
       const bool moves = leaving_free.count(it->first.lo) || leaving_free.count(it->first.hi);
       if (moves) {
-        route(it->first, it->second, leaving_free, out_mhist);
+        route(it->first, it->second.h, it->second.last_pass, leaving_free, out_mhist);
         it = movers.erase(it);
       } else {
         ++it;
@@ -160,7 +162,8 @@ void MpiSlabExchange::migrate(ParticleStore& s, SavedHistories& saved, MoverHist
   }
   // Copies of a contact held by two ranks are identical, so duplicates are simply dropped.
   for (const HistoryRecord& hr : in_hist) saved.emplace_back(hr.key, hr.h);
-  for (const HistoryRecord& hr : in_mhist) movers.insert_or_assign(hr.key, hr.h);
+  for (const HistoryRecord& hr : in_mhist)
+    movers.insert_or_assign(hr.key, TrackedHistory{hr.h, hr.last_pass});
   std::sort(saved.begin(), saved.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   saved.erase(std::unique(saved.begin(), saved.end(),
                           [](const auto& a, const auto& b) { return a.first == b.first; }),

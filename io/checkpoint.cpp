@@ -11,7 +11,9 @@ namespace sid {
 
 namespace {
 
-constexpr int kFormatVersion = 1;
+// 2: pair keys are ids alone (1 also stored a periodic image code, which is ignored), mover touch flags.
+constexpr int kFormatVersion = 2;
+constexpr int kOldestReadable = 1;
 constexpr const char* kFormat = "sid-checkpoint";
 
 // RAII for HDF5 handles (closing order matters less than never leaking them on an exception).
@@ -218,17 +220,15 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
       const hsize_t np = st.pairs.size();
       layout(comm, np, off, total);
       std::vector<std::int64_t> lo, hi;
-      std::vector<std::int32_t> code;
       std::vector<std::uint8_t> touched;
       std::vector<ContactHistory> h;
       for (const PairRecord& p : st.pairs) {
-        lo.push_back(p.key.lo), hi.push_back(p.key.hi), code.push_back(p.key.code);
+        lo.push_back(p.key.lo), hi.push_back(p.key.hi);
         touched.push_back(p.touched ? 1 : 0), h.push_back(p.h);
       }
       H g(H5Gcreate2(f, "pairs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
       write_block(g, "lo", H5T_NATIVE_INT64, lo.data(), np, 1, off, total);
       write_block(g, "hi", H5T_NATIVE_INT64, hi.data(), np, 1, off, total);
-      write_block(g, "image_code", H5T_NATIVE_INT32, code.data(), np, 1, off, total);
       write_block(g, "touched", H5T_NATIVE_UINT8, touched.data(), np, 1, off, total);
       write_block(g, "history", H5T_NATIVE_DOUBLE, flat(h).data(), np, 6, off, total);
       attr(f, "pairs", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
@@ -237,14 +237,15 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
       const hsize_t nm = st.movers.size();
       layout(comm, nm, off, total);
       std::vector<std::int64_t> lo, hi;
-      std::vector<std::int32_t> code;
+      std::vector<std::uint8_t> touched;
       std::vector<ContactHistory> h;
-      for (const auto& [k, v] : st.movers)
-        lo.push_back(k.lo), hi.push_back(k.hi), code.push_back(k.code), h.push_back(v);
+      for (const PairRecord& m : st.movers)
+        lo.push_back(m.key.lo), hi.push_back(m.key.hi), touched.push_back(m.touched ? 1 : 0),
+            h.push_back(m.h);
       H g(H5Gcreate2(f, "mover_contacts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
       write_block(g, "lo", H5T_NATIVE_INT64, lo.data(), nm, 1, off, total);
       write_block(g, "hi", H5T_NATIVE_INT64, hi.data(), nm, 1, off, total);
-      write_block(g, "image_code", H5T_NATIVE_INT32, code.data(), nm, 1, off, total);
+      write_block(g, "touched", H5T_NATIVE_UINT8, touched.data(), nm, 1, off, total);
       write_block(g, "history", H5T_NATIVE_DOUBLE, flat(h).data(), nm, 6, off, total);
       attr(f, "mover_contacts", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
     }
@@ -293,9 +294,9 @@ std::string checkpoint_problem(const std::string& path) {
     H a(H5Aopen(f, "format_version", H5P_DEFAULT), H5Aclose);
     if (a < 0 || H5Aread(a, H5T_NATIVE_INT, &version) < 0) return "no format version";
   }
-  if (version != kFormatVersion)
+  if (version < kOldestReadable || version > kFormatVersion)
     return "format version " + std::to_string(version) + " (this sid reads " +
-           std::to_string(kFormatVersion) + ")";
+           std::to_string(kOldestReadable) + " to " + std::to_string(kFormatVersion) + ")";
   return {};
 }
 
@@ -319,6 +320,7 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
   st.rebuilds = read_attr<std::uint64_t>(f, "rebuilds", H5T_NATIVE_UINT64, path);
   st.lost = read_attr<std::uint64_t>(f, "lost", H5T_NATIVE_UINT64, path);
   st.movers_removed = read_attr<std::uint64_t>(f, "movers_removed", H5T_NATIVE_UINT64, path);
+  const int version = read_attr<int>(f, "format_version", H5T_NATIVE_INT, path);
   // Read errors are collected so that every rank reports the same outcome.
   std::string error;
   try {
@@ -345,12 +347,10 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
       if (p < 0) throw CheckpointError(path + ": group pairs is missing");
       const auto lo = read_all<std::int64_t>(p, "lo", H5T_NATIVE_INT64, np, 1, path);
       const auto hi = read_all<std::int64_t>(p, "hi", H5T_NATIVE_INT64, np, 1, path);
-      const auto code = read_all<std::int32_t>(p, "image_code", H5T_NATIVE_INT32, np, 1, path);
       const auto touched = read_all<std::uint8_t>(p, "touched", H5T_NATIVE_UINT8, np, 1, path);
       const auto h = unflat_h(read_all<double>(p, "history", H5T_NATIVE_DOUBLE, np, 6, path));
       st.pairs.resize(np);
-      for (std::size_t k = 0; k < np; ++k)
-        st.pairs[k] = PairRecord{{lo[k], hi[k], code[k]}, h[k], touched[k] != 0};
+      for (std::size_t k = 0; k < np; ++k) st.pairs[k] = PairRecord{{lo[k], hi[k]}, h[k], touched[k] != 0};
     }
     {
       const auto nm = read_attr<std::uint64_t>(f, "mover_contacts", H5T_NATIVE_UINT64, path);
@@ -358,9 +358,12 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
       if (p < 0) throw CheckpointError(path + ": group mover_contacts is missing");
       const auto lo = read_all<std::int64_t>(p, "lo", H5T_NATIVE_INT64, nm, 1, path);
       const auto hi = read_all<std::int64_t>(p, "hi", H5T_NATIVE_INT64, nm, 1, path);
-      const auto code = read_all<std::int32_t>(p, "image_code", H5T_NATIVE_INT32, nm, 1, path);
+      // Format 1 had no mover touch flags; its mover contacts were all kept (touching).
+      const auto touched = version >= 2 ? read_all<std::uint8_t>(p, "touched", H5T_NATIVE_UINT8, nm, 1, path)
+                                        : std::vector<std::uint8_t>(nm, 1);
       const auto h = unflat_h(read_all<double>(p, "history", H5T_NATIVE_DOUBLE, nm, 6, path));
-      for (std::size_t k = 0; k < nm; ++k) st.movers.emplace_back(PairKey{lo[k], hi[k], code[k]}, h[k]);
+      for (std::size_t k = 0; k < nm; ++k)
+        st.movers.push_back(PairRecord{{lo[k], hi[k]}, h[k], touched[k] != 0});
     }
     if (meta) {
       meta->config_text = read_string_attr(f, "config", path);

@@ -248,6 +248,16 @@ RunConfig load_config(const std::string& path) {
     ip.rolling_damping = r.non_negative("rolling_damping", ip.rolling_damping);
     ip.cohesion_energy_density = r.non_negative("cohesion_energy_density", ip.cohesion_energy_density);
     ip.torsion = r.boolean("torsion").value_or(ip.torsion);
+    if (auto h = r.string("history")) {
+      if (*h == "contact")
+        ip.history = HistoryMode::kContact;
+      else if (*h == "liggghts")
+        ip.history = HistoryMode::kLiggghts;
+      else
+        r.fail("history",
+               "must be \"contact\" (springs reset when a contact separates) or \"liggghts\" "
+               "(LIGGGHTS 3.8.0's list-bound lifetime, for comparisons)");
+    }
     r.finish();
   }
 
@@ -566,12 +576,14 @@ std::string config_echo(const RunConfig& c) {
                              {"poisson_ratio", s.poisson_ratio}});
   root.insert("species", sp);
   const InteractionParams& ip = c.interaction;
-  root.insert("interaction", toml::table{{"restitution", ip.restitution},
-                                         {"friction", ip.friction},
-                                         {"rolling_friction", ip.rolling_friction},
-                                         {"rolling_damping", ip.rolling_damping},
-                                         {"cohesion_energy_density", ip.cohesion_energy_density},
-                                         {"torsion", ip.torsion}});
+  root.insert("interaction",
+              toml::table{{"restitution", ip.restitution},
+                          {"friction", ip.friction},
+                          {"rolling_friction", ip.rolling_friction},
+                          {"rolling_damping", ip.rolling_damping},
+                          {"cohesion_energy_density", ip.cohesion_energy_density},
+                          {"torsion", ip.torsion},
+                          {"history", ip.history == HistoryMode::kContact ? "contact" : "liggghts"}});
   toml::table run{{"timestep", c.sim.dt},
                   {"steps", static_cast<std::int64_t>(c.steps)},
                   {"skin", c.sim.skin},

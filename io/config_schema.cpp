@@ -35,6 +35,10 @@ const std::vector<SchemaEntry>& config_schema() {
        "EPSD rolling viscous damping eta_r (fraction of critical)"},
       {"interaction", "cohesion_energy_density", "float", "Pa", "1000", "SJKR cohesion energy density k_c"},
       {"interaction", "torsion", "bool", "-", "true", "resist twisting in particle pairs (torsionTorque on)"},
+      {"interaction", "history", "string", "-", "contact",
+       "lifetime of tangential and rolling springs: \"contact\" resets them when a pair (or grain and mover) "
+       "separates; \"liggghts\" keeps them while listed as LIGGGHTS 3.8.0 does (use with "
+       "movers_trigger_rebuild = true for exact comparisons)"},
       {"run", "timestep", "float", "s", "1e-6", "time step; > 2 % of the Hertz contact time is an error"},
       {"run", "steps", "integer", "-", "required", "number of time steps"},
       {"run", "skin", "float", "m", "max radius / 2",

@@ -14,7 +14,7 @@ namespace sid {
 struct PairRecord {
   PairKey key;
   ContactHistory h;
-  bool touched = false;  // touching at the last force pass (only those cross the next rebuild)
+  bool touched = false;  // touching at the last force pass (HistoryMode::kContact keeps only those)
 };
 
 struct RestartState {
@@ -29,7 +29,7 @@ struct RestartState {
   std::vector<std::uint8_t> wall_touch;
   // Contacts: every pair history once, every mover-contact history once.
   std::vector<PairRecord> pairs;
-  std::vector<std::pair<PairKey, ContactHistory>> movers;
+  std::vector<PairRecord> movers;
   Vec3 box_lo = Vec3::Zero(), box_hi = Vec3::Zero();  // the domain box (runs starting from a bed use it)
   // Counters.
   std::uint64_t step = 0, rebuilds = 0, lost = 0, movers_removed = 0;

@@ -32,7 +32,7 @@ void Simulation::add_particle(std::int64_t id, int species, double radius, doubl
 
 void Simulation::save_histories_once() {
   if (histories_saved_ || nl_.row_start.empty()) return;
-  nl_.save_histories(store_);
+  nl_.save_histories(store_, materials_.interaction().history);
   histories_saved_ = true;
 }
 
@@ -138,7 +138,7 @@ void Simulation::check_lost() {
 }
 
 void Simulation::rebuild() {
-  if (!histories_saved_) nl_.save_histories(store_);
+  if (!histories_saved_) nl_.save_histories(store_, materials_.interaction().history);
   histories_saved_ = false;
   store_.clear_ghosts();
   const Domain& d = settings_.domain;
@@ -176,7 +176,7 @@ void Simulation::rebuild() {
   }
   if (ex_) ex_->build_halo(store_, range_);
   images_.build(store_, d, range_);
-  nl_.build(store_, d, grid, settings_.skin);
+  nl_.build(store_, d, grid, settings_.skin, materials_.interaction().history);
   movers_.index(store_);
   wall_cand_ = wall_candidates(store_, walls_, settings_.skin);
   max_drift2_ = 0;

@@ -44,7 +44,8 @@ RestartState Simulation::capture() const {
     }
   }
   // Mover contacts live on the rank owning the free grain (MoverContacts only meets owned grains).
-  for (const auto& [key, h] : movers_.histories()) st.movers.emplace_back(key, h);
+  for (const auto& [key, th] : movers_.histories())
+    st.movers.push_back(PairRecord{key, th.h, th.last_pass == nl.pass});
   st.box_lo = settings_.domain.lo;
   st.box_hi = settings_.domain.hi;
   st.step = c_.step;
@@ -110,8 +111,10 @@ void Simulation::restore(const RestartState& all) {
     if (!s.frozen(i)) owned_free.emplace(s.id[i], true);
   auto& mh = movers_.histories();
   mh.clear();
-  for (const auto& [key, h] : all.movers)
-    if (owned_free.count(key.lo) || owned_free.count(key.hi)) mh.emplace(key, h);
+  for (const PairRecord& m : all.movers)
+    if (owned_free.count(m.key.lo) || owned_free.count(m.key.hi))
+      mh.emplace(m.key, TrackedHistory{m.h, m.touched ? nl_.pass : 0});
+  movers_.skip_next_prune();  // the checkpointed run pruned after this build already
   // 5. Counters (rebuild() above counted one build too many).
   c_.step = all.step;
   c_.time = all.time;

@@ -13,6 +13,13 @@ struct Species {
   double poisson_ratio = 0.2;     // -
 };
 
+// How long a pair's (or a grain-mover contact's) tangential and rolling springs live
+// (docs/liggghts-semantics.md).
+enum class HistoryMode {
+  kContact,   // reset in the force pass that finds the pair separated: independent of skin and list schedule
+  kLiggghts,  // LIGGGHTS 3.8.0: kept while listed; carried at a rebuild only if touching at the build
+};
+
 // Contact parameters shared by every species pair (LIGGGHTS peratomtypepair tables with one value).
 struct InteractionParams {
   double restitution = 0.55;                // e, (0.05, 1]
@@ -21,6 +28,7 @@ struct InteractionParams {
   double rolling_damping = 2.0;             // eta_r, fraction of critical rolling damping
   double cohesion_energy_density = 1000.0;  // k_c, Pa (SJKR)
   bool torsion = true;                      // twisting resisted for particle pairs (torsionTorque on)
+  HistoryMode history = HistoryMode::kContact;
 };
 
 }  // namespace sid

@@ -6,33 +6,32 @@
 
 namespace sid {
 
-std::int32_t pack_image_code(const ImageCode& a, const ImageCode& b) {
-  std::int32_t c = 0;
-  for (int k = 0; k < 3; ++k) c = c * 8 + (b[k] - a[k] + 4);
-  return c;
-}
-
 static PairKey key_of(const ParticleStore& s, std::int32_t a, std::int32_t b) {
-  if (s.id[a] < s.id[b]) return {s.id[a], s.id[b], pack_image_code(s.img[a], s.img[b])};
-  return {s.id[b], s.id[a], pack_image_code(s.img[b], s.img[a])};
+  return s.id[a] < s.id[b] ? PairKey{s.id[a], s.id[b]} : PairKey{s.id[b], s.id[a]};
 }
 
 PairKey NeighborList::key(const ParticleStore& s, std::size_t r, std::size_t k) const {
   return key_of(s, row_particle[r], partner_index(k));
 }
 
-void NeighborList::save_histories(const ParticleStore& s) {
+void NeighborList::save_histories(const ParticleStore& s, HistoryMode mode) {
   saved_.clear();
+  const bool any_slot = mode == HistoryMode::kLiggghts;
   for (std::size_t r = 0; r + 1 < row_start.size(); ++r) {
     const std::int32_t a = row_particle[r];
     for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k)
-      if (slot[k] != kNoSlot && touched_pass[slot[k]] == pass && !histories[slot[k]].empty())
+      if (slot[k] != kNoSlot && (any_slot || touched_pass[slot[k]] == pass) && !histories[slot[k]].empty())
         saved_.emplace_back(key_of(s, a, partner_index(k)), histories[slot[k]]);
   }
+  // A pair seen through a periodic image is listed twice (once per owned side): keep one copy.
   std::sort(saved_.begin(), saved_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  saved_.erase(std::unique(saved_.begin(), saved_.end(),
+                           [](const auto& x, const auto& y) { return x.first == y.first; }),
+               saved_.end());
 }
 
-void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid& g, double skin) {
+void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid& g, double skin,
+                         HistoryMode mode) {
   grid = g;
   this->skin = skin;
   const std::size_t n = s.size();
@@ -117,25 +116,38 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
           row_start[r + 1] = static_cast<std::int32_t>(partner.size());
         }
       }
-  // Carry histories over.
+  // Carry histories over. The saved pairs of a particle with the lower id are one contiguous range of
+  // `saved_` (sorted by key), so each entry needs a short scan instead of a search.
   slot.assign(partner.size(), kNoSlot);
   histories.clear();
   touched_pass.clear();
   if (!saved_.empty()) {
+    std::vector<std::uint32_t> first(n), count(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto it = std::lower_bound(saved_.begin(), saved_.end(), s.id[i],
+                                       [](const auto& e, std::int64_t id) { return e.first.lo < id; });
+      first[i] = static_cast<std::uint32_t>(it - saved_.begin());
+      for (auto e = it; e != saved_.end() && e->first.lo == s.id[i]; ++e) ++count[i];
+    }
+    const bool at_build = mode == HistoryMode::kLiggghts;
     for (std::size_t r = 0; r < binned.size(); ++r) {
       const std::int32_t a = row_particle[r];
       for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k) {
-        // Saved pairs touched one step ago; farther than R_i + R_j + skin/2 they cannot be one of them.
         const std::int32_t b = partner_index(k);
-        const double near = s.radius[a] + s.radius[b] + 0.5 * skin;
-        if ((pos[a] - pos[b]).squaredNorm() >= near * near) continue;
-        const PairKey key = key_of(s, a, b);
-        auto it = std::lower_bound(saved_.begin(), saved_.end(), key,
-                                   [](const auto& e, const PairKey& x) { return e.first < x; });
-        if (it != saved_.end() && it->first == key) {
-          slot[k] = new_slot(it->second);
-          touched_pass[slot[k]] = pass;
+        const bool a_lo = s.id[a] < s.id[b];
+        const std::int32_t lo = a_lo ? a : b;
+        if (count[lo] == 0) continue;
+        if (at_build) {  // LIGGGHTS' neighbor build: history only for pairs touching now
+          const double rs = s.radius[a] + s.radius[b];
+          if ((pos[a] - pos[b]).squaredNorm() >= rs * rs) continue;
         }
+        const std::int64_t hi_id = s.id[a_lo ? b : a];
+        for (std::uint32_t e = first[lo]; e < first[lo] + count[lo]; ++e)
+          if (saved_[e].first.hi == hi_id) {
+            slot[k] = new_slot(saved_[e].second);
+            touched_pass[slot[k]] = pass;
+            break;
+          }
       }
     }
     saved_.clear();

@@ -15,13 +15,18 @@
 
 namespace sid {
 
-// Identity of a contact independent of storage: ordered global ids plus relative periodic image.
+// Identity of a contact independent of storage, rank and periodic wrapping: the ordered global ids. The
+// periodic lengths exceed twice the interaction range, so a pair interacts through one image at most.
 struct PairKey {
   std::int64_t lo, hi;
-  std::int32_t code;  // packed (img_hi - img_lo) per axis
   auto operator<=>(const PairKey&) const = default;
 };
-std::int32_t pack_image_code(const ImageCode& a, const ImageCode& b);
+
+// A history with the number of the last force pass in which its contact touched (mover contacts).
+struct TrackedHistory {
+  ContactHistory h;
+  std::uint32_t last_pass = 0;
+};
 
 class NeighborList {
  public:
@@ -40,11 +45,17 @@ class NeighborList {
   static constexpr std::uint32_t kNoSlot = 0xffffffffu;
   std::vector<std::uint32_t> slot;        // per entry: index into histories, or kNoSlot
   std::vector<ContactHistory> histories;  // oriented from the lower to the higher global id
-  // Per slot: number of the last force pass in which the pair touched, so no per-step clearing is needed.
-  // A separated pair keeps its history while it stays in the list (LIGGGHTS 3.8), but only pairs touching
-  // at the last pass carry it across a rebuild.
+  // Per slot: number of the last force pass in which the pair touched (a rebuild that carries a history
+  // counts as that pass), so separation needs no per-step clearing. HistoryMode::kContact treats a slot
+  // not touched at the previous pass as a new contact (its springs start from zero); kLiggghts keeps it.
   std::vector<std::uint32_t> touched_pass;
   std::uint32_t pass = 1;  // incremented by every force pass
+  // History of a touching entry in this pass, reset first when the contact is new (kContact).
+  SID_HOT_INLINE ContactHistory& live_history(std::uint32_t sl, std::uint32_t this_pass, HistoryMode mode) {
+    ContactHistory& h = histories[sl];
+    if (mode == HistoryMode::kContact && touched_pass[sl] + 1 != this_pass) h.clear();
+    return h;
+  }
   std::uint32_t new_slot(const ContactHistory& h) {
     histories.push_back(h);
     touched_pass.push_back(0);
@@ -58,17 +69,19 @@ class NeighborList {
   std::vector<std::int32_t> binned;      // particle indices sorted by (cell, id)
 
   // Builds the list for all non-mover particles of `s` (owned and ghost). `skin` widens the pair cutoff.
-  // Histories of pairs present before are carried over by PairKey.
-  void build(const ParticleStore& s, const Domain& d, const CellGrid& g, double skin);
-  // Saves the histories of pairs touching at the last pass, by PairKey (call before the store is reordered).
-  void save_histories(const ParticleStore& s);
+  // Saved histories are carried over by PairKey: kContact into every listed pair (a saved pair touched at
+  // the last pass), kLiggghts only into pairs touching at the build positions (LIGGGHTS 3.8.0's rule).
+  void build(const ParticleStore& s, const Domain& d, const CellGrid& g, double skin, HistoryMode mode);
+  // Saves, by PairKey, the histories a rebuild may carry (call before the store is reordered): kContact
+  // those touching at the last pass, kLiggghts every history held (touched since the last build or carried).
+  void save_histories(const ParticleStore& s, HistoryMode mode);
   // The saved histories between save_histories() and build() (migration adds those of arriving particles).
   std::vector<std::pair<PairKey, ContactHistory>>& saved() { return saved_; }
   std::size_t pairs() const { return partner.size(); }
   // Identity of entry k of row r.
   PairKey key(const ParticleStore& s, std::size_t r, std::size_t k) const;
-  // Restart: gives every entry whose key is in `sorted` (ascending by key) that history; `touched` marks it
-  // as touching at the last pass. Call right after build() with nothing saved.
+  // Restart: gives every entry whose key `find` knows that history; `touched` marks it as touching at the
+  // last pass. Call right after build() with nothing saved.
   template <class Lookup>
   void restore_histories(const ParticleStore& s, const Lookup& find) {
     for (std::size_t r = 0; r + 1 < row_start.size(); ++r)

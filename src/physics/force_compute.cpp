@@ -17,9 +17,6 @@ SID_HOT_INLINE bool canonical_contact(const ParticleStore& s, std::size_t i, std
   const PairConstants& pc = mt.pair(s.species[i], s.species[j]);
   const bool torsion = mt.interaction().torsion;
   if (s.img[i] == s.img[j]) [[likely]] {
-    // LIGGGHTS 3.8 keeps a pair's history after separation while the pair stays in the neighbor list
-    // (surfacesClose only runs inside contactDistanceMultiplier * radsum, which is 1): a re-forming contact
-    // resumes its old spring. Verified against liggghts 3.8.0 (docs/liggghts-semantics.md).
     return pair_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], s.frozen(i), s.x[j], s.v[j],
                               s.w[j], s.radius[j], s.mass[j], s.frozen(j), pc, torsion, dt, h, out, update);
   }
@@ -41,6 +38,7 @@ void zero_forces(ParticleStore& s) {
 
 void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
                          double dt, bool update, ForcePassStats& st) {
+  const HistoryMode mode = mt.interaction().history;
   // Pass 1 (branch-free): compress the entries that may touch. About 2/3 of the Verlet entries are apart;
   // testing them inside the kernel loop costs a mispredicted branch each.
   const std::size_t rows = nl.row_particle.size();
@@ -77,8 +75,10 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     const std::size_t i = swap ? b : a, j = swap ? a : b;
     std::uint32_t sl = nl.slot[k];
     ContactHistory fresh;
-    const bool touch = canonical_contact(s, i, j, d, mt, dt, update,
-                                         sl != NeighborList::kNoSlot ? nl.histories[sl] : fresh, out);
+    // A slot is only read when the pair touches (the kernel returns before using h otherwise).
+    const bool touch =
+        canonical_contact(s, i, j, d, mt, dt, update,
+                          sl != NeighborList::kNoSlot ? nl.live_history(sl, pass, mode) : fresh, out);
     if (touch) {
       if (sl == NeighborList::kNoSlot) nl.slot[k] = sl = nl.new_slot(fresh);
       nl.touched_pass[sl] = pass;
@@ -98,11 +98,14 @@ void MoverContacts::index(const ParticleStore& s) {
   std::sort(movers_.begin(), movers_.end(), [&](std::int32_t a, std::int32_t b) {
     return s.id[a] != s.id[b] ? s.id[a] < s.id[b] : s.img[a] < s.img[b];
   });
+  prune_at_next_pass_ = true;
 }
 
 void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Domain& d,
                             const MaterialTable& mt, double dt, bool update, ForcePassStats& st) {
   const CellGrid& g = nl.grid;
+  const HistoryMode mode = mt.interaction().history;
+  const std::uint32_t pass = nl.pass;  // the pair pass of this force pass numbers it
   ContactOutput out;
   for (std::int32_t m : movers_) {
     const auto c = g.coords(image_position(s, m, d));
@@ -117,9 +120,12 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
             if (static_cast<std::size_t>(b) >= s.n_owned() || s.frozen(b)) continue;
             const bool mb = s.id[m] < s.id[b];
             const std::size_t i = mb ? m : b, j = mb ? b : m;
-            const PairKey key{s.id[i], s.id[j], pack_image_code(s.img[i], s.img[j])};
+            // Keyed by ids alone: at most one image of the mover can touch the grain.
+            const PairKey key{s.id[i], s.id[j]};
             auto it = history_.find(key);
-            ContactHistory h = it != history_.end() ? it->second : ContactHistory{};
+            ContactHistory h;
+            if (it != history_.end() && (mode == HistoryMode::kLiggghts || it->second.last_pass + 1 == pass))
+              h = it->second.h;  // kContact: a contact not touching at the previous pass starts afresh
             if (canonical_contact(s, i, j, d, mt, dt, update, h, out)) {
               // Only the free particle's side counts: the mover is frozen (its force is discarded).
               if (mb) {
@@ -130,16 +136,16 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
                 s.t[b] += out.torque_i;
               }
               ++st.contacts;
-              history_[key] = h;
-            } else if (it != history_.end()) {
-              // Pair histories outlive separation (see canonical_contact); movers have no list, so a
-              // mover's history is dropped once the pair is farther apart than the list cutoff.
-              const double cut = s.radius[i] + s.radius[j] + nl.skin;
-              if ((image_position(s, i, d) - image_position(s, j, d)).squaredNorm() > cut * cut)
-                history_.erase(it);
+              history_[key] = TrackedHistory{h, pass};
             }
           }
         }
+  }
+  // Movers are not in the Verlet list, so the list's lifetime rule is applied here: at the first pass after
+  // a build (whose positions are the build's) only contacts touching now keep their springs.
+  if (prune_at_next_pass_) {
+    std::erase_if(history_, [&](const auto& e) { return e.second.last_pass != pass; });
+    prune_at_next_pass_ = false;
   }
 }
 
@@ -209,7 +215,11 @@ void for_each_pair_contact(const ParticleStore& s, const NeighborList& nl, const
       const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
       const bool swap = e & NeighborList::kLowerId;
       const std::size_t i = swap ? b : a, j = swap ? a : b;
-      ContactHistory h = nl.slot[k] != NeighborList::kNoSlot ? nl.histories[nl.slot[k]] : ContactHistory{};
+      // The state of the last pass: in kContact a slot not touched then is no longer this contact's.
+      const std::uint32_t sl = nl.slot[k];
+      const bool valid = sl != NeighborList::kNoSlot && (mt.interaction().history == HistoryMode::kLiggghts ||
+                                                         nl.touched_pass[sl] == nl.pass);
+      ContactHistory h = valid ? nl.histories[sl] : ContactHistory{};
       if (canonical_contact(s, i, j, d, mt, dt, false, h, out)) f(i, j, out.force_i);
     }
   }

@@ -17,20 +17,26 @@ struct ForcePassStats {
   std::size_t contacts = 0;  // touching pairs and wall contacts seen (ghost-side duplicates included)
 };
 
-// Contact history of kinematic movers against free particles, keyed by pair identity.
+// Contact history of kinematic movers against free particles, keyed by pair identity. The history mode
+// ([interaction] history) applies as for pairs: kContact resets a contact that did not touch at the previous
+// pass; kLiggghts keeps it until the next rebuild, which carries only contacts touching at the build.
 class MoverContacts {
  public:
   // Lists mover entries (owned and images) in (id, image) order; call after every rebuild.
   void index(const ParticleStore& s);
+  // Call after index() when the build replays a checkpointed one (the original run pruned already).
+  void skip_next_prune() { prune_at_next_pass_ = false; }
+  // Call right after compute_pair_forces of the same force pass (it numbers the pass).
   void compute(ParticleStore& s, const NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
                bool update, ForcePassStats& st);
   std::size_t active() const { return history_.size(); }
-  const std::map<PairKey, ContactHistory>& histories() const { return history_; }
-  std::map<PairKey, ContactHistory>& histories() { return history_; }
+  const std::map<PairKey, TrackedHistory>& histories() const { return history_; }
+  std::map<PairKey, TrackedHistory>& histories() { return history_; }
 
  private:
   std::vector<std::int32_t> movers_;
-  std::map<PairKey, ContactHistory> history_;
+  std::map<PairKey, TrackedHistory> history_;
+  bool prune_at_next_pass_ = false;
 };
 
 void zero_forces(ParticleStore& s);

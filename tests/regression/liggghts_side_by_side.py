@@ -4,7 +4,9 @@
 walls xlo xhi zlo, periodic y). Two scenarios:
   settled: the bed as given, 1000 steps;
   impact:  floor raft z < 2 mm frozen, piston strip x < 2R at 1 m/s (frozen raft movers included), 1000 steps.
-Asserts per-particle forces at step 0 agree to 1e-9 relative and final positions to 1e-6 R.
+Both codes keep contact springs by LIGGGHTS' rule (sid: [interaction] history = "liggghts", LIGGGHTS'
+rebuild schedule). Asserts per-particle forces at step 0 agree to 1e-9 relative, final positions to 1e-6 R,
+and that the grains moved at least 1000 times that tolerance.
 usage: liggghts_side_by_side.py SID_BINARY BED.data WORKDIR"""
 import os
 import subprocess
@@ -75,8 +77,10 @@ def run_sid(d, impact, steps):
     os.makedirs(d, exist_ok=True)
     cfg = os.path.join(d, f"side{steps}.toml")
     with open(cfg, "w") as f:
-        # LIGGGHTS' rebuild schedule, so that stale histories expire at the same steps (liggghts-semantics.md).
-        f.write(base_config(BED, steps, run='lost_particles = "delete"\nmovers_trigger_rebuild = true\n') +
+        # LIGGGHTS' history lifetime and rebuild schedule, so that separated pairs keep and lose their springs
+        # at the same steps (docs/liggghts-semantics.md).
+        f.write(base_config(BED, steps, run='lost_particles = "delete"\nmovers_trigger_rebuild = true\n',
+                            interaction='history = "liggghts"\n') +
                 (impact_sets((1.0, 0, 0)) if impact else ""))
     out = os.path.join(d, f"sid{steps}")
     subprocess.run([SID, "run", cfg, "-o", out, "-q"], env=ENV, check=True)
@@ -98,6 +102,10 @@ def compare(name, lig0, ligN, sid0, sidN):
     print(f"{name}: after {STEPS} steps max |dx| = {dx:.3e} R (limit 1e-6), max |dv| = {dv:.3e} m/s; "
           f"largest displacement {moved:.3e} R")
     ok &= dx < 1e-6
+    # The position check means something only if the grains moved far more than its tolerance.
+    if moved < 1e3 * 1e-6:
+        print(f"{name}: the grains moved only {moved:.3e} R: the comparison would be vacuous")
+        ok = False
     return ok
 
 

@@ -8,8 +8,9 @@ import numpy as np
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
-def base_config(bed, steps, domain="", run=""):
-    """The paper's base material (the authors' decks: e = 0.55), walls xlo xhi zlo, lunar g, dt 1e-6, skin R/2."""
+def base_config(bed, steps, domain="", run="", interaction=""):
+    """The paper's base material (the authors' decks: e = 0.55), walls xlo xhi zlo, lunar g, dt 1e-6, skin R/2.
+    `interaction` adds [interaction] keys (e.g. 'history = "liggghts"\n')."""
     return f"""[domain]
 {domain}walls = ["xlo", "xhi", "zlo"]
 gravity = 1.625
@@ -17,7 +18,7 @@ gravity = 1.625
 name = "base"
 [interaction]
 restitution = 0.55
-[run]
+{interaction}[run]
 initial = "{bed}"
 timestep = 1e-6
 steps = {steps}
