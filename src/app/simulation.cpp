@@ -219,8 +219,9 @@ void Simulation::step() {
     const double d2 = (store_.x[i] - store_.x_at_build[i]).squaredNorm();
     const bool mover = store_.mover(i);
     if ((count_movers || !mover) && d2 > drift2) drift2 = d2;
-    // Movers skip the skin criterion, so they are checked against the box instead (the top is open).
-    if (mover)
+    // Movers skip the skin criterion, so they are checked against the box instead (the top is open). In
+    // LIGGGHTS' schedule they count in it and leave at the next regular rebuild, as in LIGGGHTS.
+    if (mover && !count_movers)
       for (int a = 0; a < 3; ++a)
         if (!d.periodic[a] && (store_.x[i][a] < d.lo[a] || (store_.x[i][a] > d.hi[a] && a != 2)))
           mover_out = true;
