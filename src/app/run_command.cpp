@@ -347,6 +347,13 @@ int run_command(const RunOptions& opt) {
     const std::int64_t contacts = global_count(static_cast<std::int64_t>(c.last.contacts));
     const std::int64_t halo = exchange ? global_count(static_cast<std::int64_t>(exchange->halo_ghosts())) : 0;
     const double halo_max = exchange ? exchange->max_all(static_cast<double>(exchange->halo_ghosts())) : 0.0;
+    // Slab faces along x at the end (rank r owns [faces[r], faces[r + 1])).
+    std::vector<double> faces = {cfg.sim.domain.lo[0], cfg.sim.domain.hi[0]};
+    if (exchange) {
+      faces.clear();
+      for (int r = 0; r < exchange->slabs().ranks(); ++r) faces.push_back(exchange->slabs().lo(r));
+      faces.push_back(exchange->slabs().hi(exchange->slabs().ranks() - 1));
+    }
     nlohmann::json j = {
         {"sid_version", "0.1.0"},
         {"config", fs::absolute(config_path).string()},
@@ -355,6 +362,7 @@ int run_command(const RunOptions& opt) {
         {"ranks", ranks},
         {"rebalances", exchange ? exchange->balance_log().size() : 0},
         {"slab_imbalance", exchange ? exchange->imbalance() : 1.0},
+        {"slab_faces_x_m", faces},
         {"halo_ghosts_total", halo},
         {"halo_ghosts_max_per_rank", halo_max},
         {"halo_bytes_per_step_max_per_rank", 72.0 * halo_max},

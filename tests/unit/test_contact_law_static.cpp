@@ -77,3 +77,45 @@ TEST(ContactLawStatic, NoContactWhenSeparated) {
   ContactOutput out;
   EXPECT_FALSE(pair_contact(a, b, pc, true, 1e-6, h, out));
 }
+
+// PHYSICS.md V1, tangential half: a pair at delta = 2e-5 m sheared at a constant relative tangential speed
+// 1e-3 m/s with mu = 10 (no slip). Without damping the stored xi grows by exactly v_t dt per step and
+// |F_t| = k_t xi with k_t = 8 G* sqrt(R* delta) = 517.6083 N/m.
+TEST(ContactLawStatic, TangentialSpringMatchesV1) {
+  InteractionParams ip = test::bare_interaction(1.0);
+  ip.friction = 10.0;
+  const PairConstants pc = MaterialTable({test::base_species()}, ip).pair(0, 0);
+  const double R = 1.25e-3, m = test::base_mass(), delta = 2e-5, vt = 1e-3, dt = 1e-6;
+  const double kt = 8 * pc.G_eff * std::sqrt(R / 2 * delta);
+  EXPECT_NEAR(kt, 517.6083, 1e-4);
+  ContactBody a{Vec3(0, 0, 0), Vec3(0, vt, 0), Vec3::Zero(), R, m, false};
+  ContactBody b{Vec3(2 * R - delta, 0, 0), Vec3::Zero(), Vec3::Zero(), R, m, false};
+  ContactHistory h;
+  ContactOutput out;
+  for (int k = 1; k <= 20; ++k) {  // the geometry is held fixed: xi stays in the tangent plane
+    ASSERT_TRUE(pair_contact(a, b, pc, true, dt, h, out));
+    EXPECT_NEAR(h.xi.y(), k * vt * dt, 1e-15 * k * vt * dt) << "step " << k;
+    EXPECT_NEAR(out.force_i.y(), -kt * k * vt * dt, 1e-10 * kt * k * vt * dt) << "step " << k;
+  }
+}
+
+// V1, damping on (e = 0.55): the first step's tangential force is the spring's k_t v_t dt plus the dashpot
+// gamma_t v_t = 3.511783e-5 N, gamma_t = 2 sqrt(5/6) |beta| sqrt(8 G* sqrt(R* delta) m*) with m* = m_i when
+// both grains are frozen (LIGGGHTS' rule, the partner tested last).
+TEST(ContactLawStatic, TangentialDashpotFirstStepMatchesV1) {
+  InteractionParams ip = test::bare_interaction(0.55);
+  ip.friction = 10.0;
+  const PairConstants pc = MaterialTable({test::base_species()}, ip).pair(0, 0);
+  const double R = 1.25e-3, m = test::base_mass(), delta = 2e-5, vt = 1e-3, dt = 1e-8;
+  ContactBody a{Vec3(0, 0, 0), Vec3(0, vt, 0), Vec3::Zero(), R, m, true};
+  ContactBody b{Vec3(2 * R - delta, 0, 0), Vec3::Zero(), Vec3::Zero(), R, m, true};
+  ContactHistory h;
+  ContactOutput out;
+  ASSERT_TRUE(pair_contact(a, b, pc, true, dt, h, out));
+  const double kt = 8 * pc.G_eff * std::sqrt(R / 2 * delta);
+  const double dashpot = -out.force_i.y() - kt * vt * dt;
+  EXPECT_NEAR(dashpot, 3.511783e-5, 1e-6 * 3.511783e-5);
+  const double beta = restitution_beta(0.55);
+  const double closed = 2 * std::sqrt(5.0 / 6.0) * std::fabs(beta) * std::sqrt(kt * m) * vt;
+  EXPECT_NEAR(dashpot, closed, 1e-10 * closed);
+}
