@@ -262,6 +262,7 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     attr(f, "rebuilds", H5T_NATIVE_UINT64, st.rebuilds);
     attr(f, "lost", H5T_NATIVE_UINT64, st.lost);
     attr(f, "movers_removed", H5T_NATIVE_UINT64, st.movers_removed);
+    attr(f, "stale_springs", H5T_NATIVE_UINT64, st.stale_springs);
     string_attr(f, "config", meta.config_text);
     string_attr(f, "rng_state", meta.rng_state);
     string_attr(f, "extra", meta.extra_json);
@@ -321,6 +322,7 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
   st.lost = read_attr<std::uint64_t>(f, "lost", H5T_NATIVE_UINT64, path);
   st.movers_removed = read_attr<std::uint64_t>(f, "movers_removed", H5T_NATIVE_UINT64, path);
   const int version = read_attr<int>(f, "format_version", H5T_NATIVE_INT, path);
+  if (version >= 2) st.stale_springs = read_attr<std::uint64_t>(f, "stale_springs", H5T_NATIVE_UINT64, path);
   // Read errors are collected so that every rank reports the same outcome.
   std::string error;
   try {

@@ -32,7 +32,7 @@ struct RestartState {
   std::vector<PairRecord> movers;
   Vec3 box_lo = Vec3::Zero(), box_hi = Vec3::Zero();  // the domain box (runs starting from a bed use it)
   // Counters.
-  std::uint64_t step = 0, rebuilds = 0, lost = 0, movers_removed = 0;
+  std::uint64_t step = 0, rebuilds = 0, lost = 0, movers_removed = 0, stale_springs = 0;
   double time = 0;
 
   std::size_t size() const { return id.size(); }

@@ -264,16 +264,18 @@ int run_command(const RunOptions& opt) {
       thermo.open(out / "thermo.csv", resuming ? std::ios::app : std::ios::trunc);
       thermo.precision(10);
       if (!resuming)
-        thermo << "step,time_s,kinetic_J,rotational_J,elastic_J,contacts,max_overlap_over_R,rebuilds\n";
+        thermo << "step,time_s,kinetic_J,rotational_J,elastic_J,contacts,max_overlap_over_R,rebuilds,"
+                  "stale_springs\n";
     }
     auto write_thermo = [&] {
       const EnergyReport e = global_energy();
       const auto& c = sim.counters();
       const std::int64_t contacts = global_count(static_cast<std::int64_t>(c.last.contacts));
+      const std::int64_t stale = global_count(static_cast<std::int64_t>(c.stale_springs));
       if (!root) return;
       thermo << c.step << "," << c.time << "," << e.kinetic_translational << "," << e.kinetic_rotational
-             << "," << e.elastic << "," << contacts << "," << e.max_overlap_ratio << "," << c.rebuilds
-             << "\n";
+             << "," << e.elastic << "," << contacts << "," << e.max_overlap_ratio << "," << c.rebuilds << ","
+             << stale << "\n";
     };
     if (!resuming) write_thermo();
     std::FILE* traj = nullptr;
@@ -374,6 +376,7 @@ int run_command(const RunOptions& opt) {
         {"neighbor_rebuilds", c.rebuilds},
         {"lost_particles", lost},
         {"movers_removed", movers_removed},
+        {"stale_springs", global_count(static_cast<std::int64_t>(c.stale_springs))},
         {"kinetic_energy_J", e.kinetic_translational},
         {"rotational_energy_J", e.kinetic_rotational},
         {"elastic_energy_J", e.elastic},

@@ -235,6 +235,7 @@ void Simulation::step() {
     images_.update(store_);
   }
   compute_forces(true);
+  c_.stale_springs += c_.last.stale_springs;
   const std::size_t m = store_.n_owned();
   for (std::size_t i = 0; i < m; ++i) {
     const double dtfm = dtf / store_.mass[i];

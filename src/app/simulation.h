@@ -47,6 +47,7 @@ struct StepCounters {
   std::uint64_t rebuilds = 0;
   std::uint64_t lost = 0;            // free/frozen particles removed (policy delete)
   std::uint64_t movers_removed = 0;  // kinematic movers that left through a bounded face
+  std::uint64_t stale_springs = 0;   // sum of ForcePassStats::stale_springs over the stepping passes
   ForcePassStats last;               // of the latest force pass
 };
 

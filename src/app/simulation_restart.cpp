@@ -53,6 +53,7 @@ RestartState Simulation::capture() const {
   st.rebuilds = c_.rebuilds;
   st.lost = c_.lost;
   st.movers_removed = c_.movers_removed;
+  st.stale_springs = c_.stale_springs;
   return st;
 }
 
@@ -121,6 +122,7 @@ void Simulation::restore(const RestartState& all) {
   c_.rebuilds = all.rebuilds;
   c_.lost = all.lost;
   c_.movers_removed = all.movers_removed;
+  c_.stale_springs = all.stale_springs;
   ready_ = true;
 }
 

@@ -50,12 +50,6 @@ class NeighborList {
   // not touched at the previous pass as a new contact (its springs start from zero); kLiggghts keeps it.
   std::vector<std::uint32_t> touched_pass;
   std::uint32_t pass = 1;  // incremented by every force pass
-  // History of a touching entry in this pass, reset first when the contact is new (kContact).
-  SID_HOT_INLINE ContactHistory& live_history(std::uint32_t sl, std::uint32_t this_pass, HistoryMode mode) {
-    ContactHistory& h = histories[sl];
-    if (mode == HistoryMode::kContact && touched_pass[sl] + 1 != this_pass) h.clear();
-    return h;
-  }
   std::uint32_t new_slot(const ContactHistory& h) {
     histories.push_back(h);
     touched_pass.push_back(0);

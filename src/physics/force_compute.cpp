@@ -75,11 +75,18 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     const std::size_t i = swap ? b : a, j = swap ? a : b;
     std::uint32_t sl = nl.slot[k];
     ContactHistory fresh;
-    // A slot is only read when the pair touches (the kernel returns before using h otherwise).
-    const bool touch =
-        canonical_contact(s, i, j, d, mt, dt, update,
-                          sl != NeighborList::kNoSlot ? nl.live_history(sl, pass, mode) : fresh, out);
+    ContactHistory* h = &fresh;
+    bool stale = false;
+    if (sl != NeighborList::kNoSlot) {
+      h = &nl.histories[sl];
+      if (nl.touched_pass[sl] + 1 != pass) {  // not touching at the previous pass
+        stale = !h->empty();
+        if (mode == HistoryMode::kContact) h->clear();  // the kernel reads h only if the pair touches now
+      }
+    }
+    const bool touch = canonical_contact(s, i, j, d, mt, dt, update, *h, out);
     if (touch) {
+      st.stale_springs += stale;
       if (sl == NeighborList::kNoSlot) nl.slot[k] = sl = nl.new_slot(fresh);
       nl.touched_pass[sl] = pass;
       s.f[i] += out.force_i;
@@ -124,9 +131,14 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
             const PairKey key{s.id[i], s.id[j]};
             auto it = history_.find(key);
             ContactHistory h;
-            if (it != history_.end() && (mode == HistoryMode::kLiggghts || it->second.last_pass + 1 == pass))
-              h = it->second.h;  // kContact: a contact not touching at the previous pass starts afresh
+            bool stale = false;
+            if (it != history_.end()) {
+              stale = it->second.last_pass + 1 != pass && !it->second.h.empty();
+              // kContact: a contact not touching at the previous pass starts afresh
+              if (mode == HistoryMode::kLiggghts || it->second.last_pass + 1 == pass) h = it->second.h;
+            }
             if (canonical_contact(s, i, j, d, mt, dt, update, h, out)) {
+              st.stale_springs += stale;
               // Only the free particle's side counts: the mover is frozen (its force is discarded).
               if (mb) {
                 s.f[b] -= out.force_i;

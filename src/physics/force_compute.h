@@ -15,6 +15,9 @@ namespace sid {
 
 struct ForcePassStats {
   std::size_t contacts = 0;  // touching pairs and wall contacts seen (ghost-side duplicates included)
+  // Pair and mover contacts that re-formed while springs of an earlier touch were still stored: resumed in
+  // HistoryMode::kLiggghts, reset in kContact (same duplicates as `contacts`).
+  std::size_t stale_springs = 0;
 };
 
 // Contact history of kinematic movers against free particles, keyed by pair identity. The history mode

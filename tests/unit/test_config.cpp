@@ -144,3 +144,17 @@ TEST(Config, EchoRoundTripsThroughTheParser) {
   EXPECT_DOUBLE_EQ(d.interaction.rolling_friction, c.interaction.rolling_friction);
   EXPECT_EQ(d.sim.walls, c.sim.walls);
 }
+
+TEST(Config, HistoryModeDefaultsToContactAndRoundTrips) {
+  EXPECT_EQ(load_config(write_config("hist0.toml", kValid)).interaction.history, HistoryMode::kContact);
+  const std::string t = std::string(kValid) + "[interaction]\nhistory = \"liggghts\"\n";
+  RunConfig c = load_config(write_config("hist1.toml", t));
+  EXPECT_EQ(c.interaction.history, HistoryMode::kLiggghts);
+  RunConfig d = load_config(write_config("hist1_echo.toml", config_echo(c)));
+  EXPECT_EQ(d.interaction.history, HistoryMode::kLiggghts);
+  const std::string e =
+      error_of("hist2.toml", std::string(kValid) + "[interaction]\nhistory = \"forever\"\n");
+  EXPECT_NE(e.find("hist2.toml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("[interaction] history"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"contact\""), std::string::npos) << e;
+}
