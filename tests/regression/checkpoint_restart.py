@@ -18,9 +18,10 @@ SID, BED, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 N = 600  # steps per half: enough for rebuilds, new contacts and mover hits in the impact bed
 
 
-def config(path, steps, extra_run=""):
+def config(path, steps, extra_run="", interaction=""):
     with open(path, "w") as f:
-        f.write(base_config(BED, steps, run="progress_seconds = 0.2\n" + extra_run) + impact_sets((1.0, 0, 0)))
+        f.write(base_config(BED, steps, run="progress_seconds = 0.2\n" + extra_run, interaction=interaction) +
+                impact_sets((1.0, 0, 0)))
 
 
 def sid(args, np=1, check=True, **kw):
@@ -61,6 +62,19 @@ for np in (2, 3):
         shutil.copytree("half_bad", d)
     sid(["run", "--resume", d, "--steps", str(2 * N), "-q"], np=np)
     same_state("straight/final.dump", f"{d}/final.dump", f"checkpoint from 1 rank resumed on {np} ranks")
+
+# 2b. The LIGGGHTS history mode keeps springs of separated pairs and movers until the next rebuild: the
+# checkpoint must carry them (and their touch state) so that the resumed run keeps and drops the same ones.
+LIG = 'history = "liggghts"\n'
+config("lig_straight.toml", 2 * N, "movers_trigger_rebuild = true\n", LIG)
+config("lig_half.toml", N, "movers_trigger_rebuild = true\n", LIG)
+sid(["run", "lig_straight.toml", "-q"])
+sid(["run", "lig_half.toml", "-q"])
+shutil.copytree("lig_half", "lig_half_np2")
+sid(["run", "--resume", "lig_half", "--steps", str(2 * N), "-q"])
+same_state("lig_straight/final.dump", "lig_half/final.dump", "history = liggghts: resume on 1 rank")
+sid(["run", "--resume", "lig_half_np2", "--steps", str(2 * N), "-q"], np=2)
+same_state("lig_straight/final.dump", "lig_half_np2/final.dump", "history = liggghts: resume on 2 ranks")
 
 # 3. A damaged newest checkpoint is refused by name and the previous one is used; a lone damaged one is an error.
 config("every.toml", N, "checkpoint_every = 200\ncheckpoint_keep = 3\n")  # keeps 200, 400, 600
