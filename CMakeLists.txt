@@ -29,24 +29,36 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 QUIET)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
-# The engine: physics, neighbor search, simulation driver. No MPI here.
+# The parts of sid, lowest first (docs/design.md "The house"; tests/check_layering.sh enforces who may include
+# whom). The engine: core types, contact physics, neighbor search and the stepper. No MPI, no files.
 add_library(sid_engine STATIC
   src/core/material_table.cpp
   src/core/particle_store.cpp
   src/neighbor/neighbor_list.cpp
+  src/neighbor/periodic_images.cpp
   src/physics/force_compute.cpp
-  src/app/simulation.cpp
-  src/app/simulation_restart.cpp
-  src/app/generators.cpp
-  src/app/diagnostics.cpp
-  src/app/channel_fill.cpp
-  src/app/bed_measurements.cpp
-  src/analysis/slice_packing.cpp
-  src/app/prepare_spec.cpp
-  decomposition/periodic_images.cpp
+  src/engine/simulation.cpp
+  src/engine/simulation_restart.cpp
+  src/engine/generators.cpp
+  src/engine/time_step.cpp
 )
 target_include_directories(sid_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
-target_link_libraries(sid_engine PUBLIC Eigen3::Eigen)
+target_link_libraries(sid_engine PUBLIC Eigen3::Eigen sid_theory)
+
+# Measurements of a bed on one rank (energies, overlaps, packing slices, contact stress).
+add_library(sid_sensors STATIC
+  src/sensors/diagnostics.cpp
+  src/sensors/bed_measurements.cpp
+  src/analysis/slice_packing.cpp
+)
+target_link_libraries(sid_sensors PUBLIC sid_engine)
+
+# The channel: preparation recipes and the fill (later the piston and floor drive).
+add_library(sid_channel STATIC
+  src/channel/channel_fill.cpp
+  src/channel/prepare_spec.cpp
+)
+target_link_libraries(sid_channel PUBLIC sid_engine)
 
 # Slab geometry and load balancing along x: pure functions, METIS, no MPI.
 find_library(METIS_LIB metis REQUIRED)
@@ -67,7 +79,8 @@ add_library(sid_io STATIC
   io/summary.cpp
   io/liggghts_export.cpp
 )
-target_link_libraries(sid_io PUBLIC sid_engine tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(sid_io PUBLIC sid_engine sid_channel sid_sensors tomlplusplus::tomlplusplus
+                              nlohmann_json::nlohmann_json)
 
 # The paper's closed-form relations (src/theory): standard library only, no MPI.
 add_library(sid_theory STATIC
@@ -104,7 +117,7 @@ target_link_libraries(sid_parallel PUBLIC sid_decomposition sid_io sid_engine MP
 add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp
                src/app/prepare_command.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(sid PRIVATE sid_parallel sid_io sid_engine sid_theory MPI::MPI_CXX)
+target_link_libraries(sid PRIVATE sid_parallel sid_io sid_channel sid_sensors sid_engine sid_theory MPI::MPI_CXX)
 
 # Voronoi packing (docs/voronoi.md): Voro++ radical cells in their own library, so the engine never needs
 # voro++; the slab-parallel driver (MPI) beside it; `sid packing` in the executable.

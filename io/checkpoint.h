@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "app/restart_state.h"
+#include "engine/restart_state.h"
 
 namespace sid {
 

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "engine/time_step.h"
 #include "io/config_schema.h"
 
 namespace sid {
@@ -514,29 +515,6 @@ RunConfig load_config(const std::string& path) {
     c.sets.push_back(op);
   }
   return c;
-}
-
-double hertz_contact_time(double m_eff, double E_eff, double R_eff, double V) {
-  const double C_H = 2.9432752;  // 2 * int_0^1 dx / sqrt(1 - x^{5/2})
-  const double delta_max = std::pow(15.0 * m_eff * V * V / (16.0 * E_eff * std::sqrt(R_eff)), 0.4);
-  return C_H * delta_max / V;
-}
-
-double min_hertz_contact_time(const MaterialTable& mt, double r_min, int wall_species, double speed) {
-  double tau = 1e300;
-  const int n = mt.species_count();
-  for (int a = 0; a < n; ++a) {
-    const double Ra = r_min > 0 ? r_min : mt.species(a).radius;
-    const double ma = 4.0 / 3.0 * M_PI * Ra * Ra * Ra * mt.species(a).density;
-    for (int b = 0; b < n; ++b) {
-      const double Rb = r_min > 0 ? r_min : mt.species(b).radius;
-      const double mb = 4.0 / 3.0 * M_PI * Rb * Rb * Rb * mt.species(b).density;
-      tau = std::min(
-          tau, hertz_contact_time(ma * mb / (ma + mb), mt.pair(a, b).E_eff, Ra * Rb / (Ra + Rb), speed));
-    }
-    tau = std::min(tau, hertz_contact_time(ma, mt.pair(a, wall_species).E_eff, Ra, speed));
-  }
-  return tau;
 }
 
 std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r_min, double speed) {

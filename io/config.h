@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "app/generators.h"
-#include "app/prepare_spec.h"
-#include "app/simulation.h"
+#include "channel/prepare_spec.h"
 #include "core/species.h"
+#include "engine/generators.h"
+#include "engine/simulation.h"
 
 namespace sid {
 
@@ -57,11 +57,8 @@ struct RunConfig {
 
 // Parses and validates; physical checks that need the particles (time step) are in check_timestep.
 RunConfig load_config(const std::string& path);
-// Exact Hertz contact time (C_H delta_max / V) of two bodies approaching at V.
-double hertz_contact_time(double m_eff, double E_eff, double R_eff, double V);
-// Smallest Hertz contact time over species pairs and walls at `speed` (r_min > 0 overrides the radii).
-double min_hertz_contact_time(const MaterialTable& mt, double r_min, int wall_species, double speed);
-// Errors if dt > 2 % of the smallest Hertz contact time at `speed`, returns a warning text above 1 %.
+// Errors if dt > 2 % of the smallest Hertz contact time at `speed` (engine/time_step.h), naming the config
+// file and line; returns a warning text above 1 %.
 std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r_min, double speed);
 // TOML text of the effective configuration (defaults filled in).
 std::string config_echo(const RunConfig& c);

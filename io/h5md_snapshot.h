@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "app/simulation.h"
+#include "engine/simulation.h"
 
 namespace sid {
 

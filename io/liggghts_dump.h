@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/simulation.h"
+#include "engine/simulation.h"
 
 namespace sid {
 

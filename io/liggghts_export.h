@@ -3,7 +3,7 @@
 // same material, walls, gravity, time step, skin and freeze group, so the identical bed runs in LIGGGHTS 3.8.
 #include <string>
 
-#include "app/simulation.h"
+#include "engine/simulation.h"
 #include "io/config.h"
 
 namespace sid {

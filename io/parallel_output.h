@@ -3,8 +3,8 @@
 // not depend on the rank count.
 #include <mpi.h>
 
-#include "app/diagnostics.h"
 #include "io/liggghts_dump.h"
+#include "sensors/diagnostics.h"
 
 namespace sid {
 

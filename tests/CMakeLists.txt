@@ -4,7 +4,7 @@ include(GoogleTest)
 # Shared helpers for tests (base material, small scenes).
 add_library(sid_test_support INTERFACE)
 target_include_directories(sid_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sid_test_support INTERFACE sid_io sid_engine sid_theory sid_decomposition sid_analysis
+target_link_libraries(sid_test_support INTERFACE sid_io sid_channel sid_sensors sid_engine sid_theory sid_decomposition sid_analysis
                       GTest::gtest GTest::gtest_main)
 
 # tests/unit/*.cpp: fast pure-function tests, one executable.
@@ -26,10 +26,9 @@ foreach(src ${SID_PHYSICS_SOURCES})
   gtest_discover_tests(${name} PROPERTIES LABELS physics DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# Layering rule: only decomposition/, io/ and the app front end may include <mpi.h>.
-add_test(NAME layering.mpi_only_in_seams
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_includes.sh ${CMAKE_SOURCE_DIR})
-set_tests_properties(layering.mpi_only_in_seams PROPERTIES LABELS unit)
+# Layering: each part includes only the parts below it; MPI only in decomposition/, io/, src/app/; HDF5 only in io/.
+add_test(NAME layering.parts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(layering.parts PROPERTIES LABELS unit)
 
 # Scripted end-to-end and LIGGGHTS side-by-side tests (label `liggghts` needs the liggghts package).
 file(GLOB SID_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cmake)

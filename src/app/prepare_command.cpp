@@ -12,19 +12,20 @@
 #include <memory>
 
 #include "analysis/slice_packing.h"
-#include "app/bed_measurements.h"
-#include "app/channel_fill.h"
 #include "app/format_duration.h"
-#include "app/simulation.h"
 #include "app/stop_signal.h"
+#include "channel/channel_fill.h"
 #include "decomposition/mpi_slab_exchange.h"
 #include "decomposition/voronoi_parallel.h"
+#include "engine/simulation.h"
+#include "engine/time_step.h"
 #include "io/checkpoint.h"
 #include "io/config.h"
 #include "io/liggghts_data.h"
 #include "io/liggghts_dump.h"
 #include "io/parallel_output.h"
 #include "io/summary.h"
+#include "sensors/bed_measurements.h"
 #include "theory/overlap_depth.h"
 
 namespace sid {

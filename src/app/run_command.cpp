@@ -11,12 +11,11 @@
 #include <memory>
 #include <sstream>
 
-#include "app/diagnostics.h"
 #include "app/format_duration.h"
-#include "app/generators.h"
-#include "app/simulation.h"
 #include "app/stop_signal.h"
 #include "decomposition/mpi_slab_exchange.h"
+#include "engine/generators.h"
+#include "engine/simulation.h"
 #include "io/checkpoint.h"
 #include "io/config.h"
 #include "io/h5md_snapshot.h"
@@ -25,6 +24,7 @@
 #include "io/liggghts_export.h"
 #include "io/parallel_output.h"
 #include "io/summary.h"
+#include "sensors/diagnostics.h"
 
 namespace sid {
 

@@ -6,8 +6,8 @@
 #include <cstring>
 #include <vector>
 
+#include "core/contact_history.h"
 #include "core/vec3.h"
-#include "physics/contact_law.h"
 
 namespace sid {
 
@@ -73,8 +73,8 @@ class ParticleStore {
   void reserve(std::size_t n);
 
  private:
-  void append(std::int64_t gid, int sp, std::uint8_t flag, double rad, double m, const Vec3& pos, const Vec3& vel,
-              const Vec3& omega, std::int32_t source, const ImageCode& image);
+  void append(std::int64_t gid, int sp, std::uint8_t flag, double rad, double m, const Vec3& pos,
+              const Vec3& vel, const Vec3& omega, std::int32_t source, const ImageCode& image);
   std::size_t n_owned_ = 0;
 };
 

@@ -3,6 +3,7 @@
 // as pure functions (../shared/PHYSICS.md section 2). No state beyond the per-contact history passed in.
 #include <cmath>
 
+#include "core/contact_history.h"
 #include "core/material_table.h"
 #include "core/vec3.h"
 
@@ -10,17 +11,6 @@
 #define SID_HOT_INLINE inline __attribute__((always_inline))
 
 namespace sid {
-
-// Per-contact memory: tangential spring displacement xi and rolling spring torque M_h, global frame.
-struct ContactHistory {
-  Vec3 xi = Vec3::Zero();
-  Vec3 Mh = Vec3::Zero();
-  void clear() {
-    xi.setZero();
-    Mh.setZero();
-  }
-  bool empty() const { return xi.isZero(0) && Mh.isZero(0); }
-};
 
 // Kinematic state of one body in a contact.
 struct ContactBody {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "decomposition/periodic_images.h"
+#include "neighbor/periodic_images.h"
 #include "physics/contact_law.h"
 
 namespace sid {

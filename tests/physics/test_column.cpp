@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "app/diagnostics.h"
+#include "sensors/diagnostics.h"
 #include "support/base_case.h"
 #include "support/probe_v6_v10.h"
 

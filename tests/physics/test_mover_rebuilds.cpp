@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "app/simulation.h"
+#include "engine/simulation.h"
 #include "support/base_case.h"
 
 using namespace sid;

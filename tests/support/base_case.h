@@ -2,7 +2,7 @@
 // The paper's base material (PHYSICS.md section 0) and small scene builders for tests.
 #include <cmath>
 
-#include "app/simulation.h"
+#include "engine/simulation.h"
 #include "core/material_table.h"
 
 namespace sid::test {

@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "app/diagnostics.h"
-#include "app/simulation.h"
+#include "sensors/diagnostics.h"
+#include "engine/simulation.h"
 #include "core/material_table.h"
 
 // Own namespace: tests/support/probe_v6_v10.h defines similar helpers in sid::test.

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "app/simulation.h"
+#include "engine/simulation.h"
 #include "core/material_table.h"
 
 namespace sid::test {

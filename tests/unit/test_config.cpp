@@ -5,6 +5,7 @@
 #include <fstream>
 #include <regex>
 
+#include "engine/time_step.h"
 #include "io/config.h"
 #include "io/config_schema.h"
 #include "support/base_case.h"
@@ -119,10 +120,11 @@ TEST(Config, TimestepAboveTwoPercentOfContactTimeIsAnError) {
   EXPECT_NE(check_timestep(c, mt, 1.25e-3, 10.0).find("warning"), std::string::npos);
 }
 
-TEST(Config, HertzContactTimeMatchesPhysicsV2) {
-  const double m = test::base_mass();
-  EXPECT_NEAR(hertz_contact_time(m / 2, 2.604167e6, 6.25e-4, 10.0), 2.168040e-4, 2e-9);
-  EXPECT_NEAR(hertz_contact_time(m, 2.604167e6, 1.25e-3, 1.0), 3.947056e-4, 2e-9);
+TEST(Config, TimestepBoundIsTheShortestContactOfTheRun) {
+  RunConfig c = load_config(write_config("dt_bound.toml", kValid));
+  MaterialTable mt(c.species, c.interaction);
+  // PHYSICS.md V2: the base pair at 10 m/s lasts 2.168040e-4 s, shorter than the wall contact (2.49e-4 s).
+  EXPECT_NEAR(min_hertz_contact_time(mt, 1.25e-3, 0, 10.0), 2.168040e-4, 2e-9);
 }
 
 TEST(Config, SchemaDocumentsEveryTable) {

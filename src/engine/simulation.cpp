@@ -1,4 +1,4 @@
-#include "app/simulation.h"
+#include "engine/simulation.h"
 
 #include <algorithm>
 #include <cmath>

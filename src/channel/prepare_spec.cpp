@@ -1,4 +1,4 @@
-#include "app/prepare_spec.h"
+#include "channel/prepare_spec.h"
 
 #include <stdexcept>
 

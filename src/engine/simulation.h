@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "app/restart_state.h"
 #include "core/domain.h"
 #include "core/material_table.h"
 #include "core/particle_store.h"
 #include "decomposition/domain_exchange.h"
-#include "decomposition/periodic_images.h"
+#include "engine/restart_state.h"
 #include "neighbor/neighbor_list.h"
+#include "neighbor/periodic_images.h"
 #include "physics/force_compute.h"
 #include "physics/walls.h"
 

@@ -7,9 +7,9 @@
 #include <functional>
 #include <vector>
 
-#include "app/prepare_spec.h"
-#include "app/simulation.h"
+#include "channel/prepare_spec.h"
 #include "core/species.h"
+#include "engine/simulation.h"
 
 namespace sid {
 

@@ -1,4 +1,4 @@
-#include "app/generators.h"
+#include "engine/generators.h"
 
 #include <cmath>
 #include <random>

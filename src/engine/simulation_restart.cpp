@@ -3,7 +3,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "app/simulation.h"
+#include "engine/simulation.h"
 
 namespace sid {
 

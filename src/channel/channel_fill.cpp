@@ -1,4 +1,4 @@
-#include "app/channel_fill.h"
+#include "channel/channel_fill.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "app/diagnostics.h"
+#include "sensors/diagnostics.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "decomposition/periodic_images.h"
+#include "neighbor/periodic_images.h"
 
 namespace sid {
 

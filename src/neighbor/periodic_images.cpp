@@ -1,4 +1,4 @@
-#include "decomposition/periodic_images.h"
+#include "neighbor/periodic_images.h"
 
 namespace sid {
 

@@ -3,7 +3,7 @@
 // indicators. Sums are returned per bin so ranks can add them up.
 #include <vector>
 
-#include "app/simulation.h"
+#include "engine/simulation.h"
 
 namespace sid {
 

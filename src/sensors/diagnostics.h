@@ -1,6 +1,6 @@
 #pragma once
 // Global scalars of a state: energies, momentum. Sums over owned particles in a fixed order.
-#include "app/simulation.h"
+#include "engine/simulation.h"
 
 namespace sid {
 

@@ -1,8 +1,8 @@
-#include "app/bed_measurements.h"
+#include "sensors/bed_measurements.h"
 
 #include <cmath>
 
-#include "decomposition/periodic_images.h"
+#include "neighbor/periodic_images.h"
 #include "physics/force_compute.h"
 
 namespace sid {

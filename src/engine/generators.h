@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "app/simulation.h"
+#include "engine/simulation.h"
 
 namespace sid {
 
