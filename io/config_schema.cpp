@@ -1,9 +1,25 @@
 #include "io/config_schema.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
+#include "channel/prepare_spec.h"
+
 namespace sid {
+
+namespace {
+// "loose 0.3, medium 0.25, compact 0.05": a preset-dependent default read from the recipes themselves, so
+// the schema cannot drift from the code.
+std::string per_preset(double FillRecipe::*field) {
+  std::ostringstream o;
+  const char* names[] = {"loose", "medium", "compact"};
+  o << "from the preset (";
+  for (int k = 0; k < 3; ++k) o << (k ? ", " : "") << names[k] << " " << preset_recipe(names[k]).*field;
+  o << ")";
+  return o.str();
+}
+}  // namespace
 
 const std::vector<SchemaEntry>& config_schema() {
   static const std::vector<SchemaEntry> s = {
@@ -76,12 +92,15 @@ const std::vector<SchemaEntry>& config_schema() {
        "channel length, width, bed height in radii of the first species (or give [domain] sizes in m)"},
       {"prepare", "fractions", "float[]", "-", "[1, 0, ...]",
        "number fraction of each [[species]] in the fill (bi-/tri-disperse mixtures)"},
-      {"prepare", "fill_friction", "float", "-", "from the preset", "sliding friction mu while filling"},
-      {"prepare", "fill_rolling_friction", "float", "-", "from the preset",
+      {"prepare", "fill_friction", "float", "-", per_preset(&FillRecipe::friction),
+       "sliding friction mu while filling"},
+      {"prepare", "fill_rolling_friction", "float", "-", per_preset(&FillRecipe::rolling_friction),
        "rolling friction mu_r while filling"},
-      {"prepare", "fill_restitution", "float", "-", "0.06", "restitution while filling (the authors' pours)"},
-      {"prepare", "fill_rolling_damping", "float", "-", "0", "rolling damping eta_r while filling"},
-      {"prepare", "fill_speed_at_base_radius", "float", "m/s", "from the preset (medium: 2)",
+      {"prepare", "fill_restitution", "float", "-", per_preset(&FillRecipe::restitution),
+       "restitution while filling (the authors' pours)"},
+      {"prepare", "fill_rolling_damping", "float", "-", per_preset(&FillRecipe::rolling_damping),
+       "rolling damping eta_r while filling"},
+      {"prepare", "fill_speed_at_base_radius", "float", "m/s", per_preset(&FillRecipe::speed_at_base_radius),
        "insertion speed at R = 1.25 mm; scaled by R / 1.25 mm as the paper scales its fills"},
       {"prepare", "lattice_spacing", "float", "diameters", "1.1",
        "pitch of the jittered start lattice, in diameters of the largest grain"},
@@ -132,6 +151,14 @@ const SchemaEntry* find_schema(const std::string& table, const std::string& key)
 std::string schema_text() {
   std::ostringstream o;
   o << "sid configuration keys (TOML, SI units). [[species]] and [[set]] are arrays of tables.\n";
+  // Columns as wide as their longest entry plus two spaces, so long keys and units never run together.
+  std::size_t wk = 0, wt = 0, wu = 0;
+  for (const auto& e : config_schema()) {
+    wk = std::max(wk, e.key.size());
+    wt = std::max(wt, e.type.size());
+    wu = std::max(wu, e.unit.size());
+  }
+  wk += 2, wt += 2, wu += 2;
   std::string last;
   for (const auto& e : config_schema()) {
     if (e.table != last) {
@@ -139,9 +166,9 @@ std::string schema_text() {
       o << "\n" << (arr ? "[[" : "[") << e.table << (arr ? "]]" : "]") << "\n";
       last = e.table;
     }
-    o << "  " << std::left << std::setw(24) << e.key << std::setw(18) << e.type << std::setw(8) << e.unit
-      << "default: " << e.fallback << "\n"
-      << std::string(26, ' ') << e.meaning << "\n";
+    o << "  " << std::left << std::setw(static_cast<int>(wk)) << e.key << std::setw(static_cast<int>(wt))
+      << e.type << std::setw(static_cast<int>(wu)) << e.unit << "default: " << e.fallback << "\n"
+      << std::string(2 + wk, ' ') << e.meaning << "\n";
   }
   return o.str();
 }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "engine/time_step.h"
 #include "io/config.h"
@@ -159,4 +160,49 @@ TEST(Config, HistoryModeDefaultsToContactAndRoundTrips) {
   EXPECT_NE(e.find("hist2.toml:"), std::string::npos) << e;
   EXPECT_NE(e.find("[interaction] history"), std::string::npos) << e;
   EXPECT_NE(e.find("\"contact\""), std::string::npos) << e;
+}
+
+// `sid schema` must say what the code does: the stated defaults of the material keys are the structs'.
+TEST(Config, SchemaDefaultsMatchTheCode) {
+  const InteractionParams ip;
+  const Species sp;
+  const std::pair<const char*, double> interaction[] = {
+      {"restitution", ip.restitution},
+      {"friction", ip.friction},
+      {"rolling_friction", ip.rolling_friction},
+      {"rolling_damping", ip.rolling_damping},
+      {"cohesion_energy_density", ip.cohesion_energy_density}};
+  for (const auto& [key, value] : interaction) {
+    const SchemaEntry* e = find_schema("interaction", key);
+    ASSERT_NE(e, nullptr) << key;
+    EXPECT_DOUBLE_EQ(std::stod(e->fallback), value) << key;
+  }
+  const std::pair<const char*, double> species[] = {{"radius", sp.radius},
+                                                    {"density", sp.density},
+                                                    {"youngs_modulus", sp.youngs_modulus},
+                                                    {"poisson_ratio", sp.poisson_ratio}};
+  for (const auto& [key, value] : species) {
+    const SchemaEntry* e = find_schema("species", key);
+    ASSERT_NE(e, nullptr) << key;
+    EXPECT_DOUBLE_EQ(std::stod(e->fallback), value) << key;
+  }
+  EXPECT_NE(find_schema("prepare", "fill_speed_at_base_radius")->fallback.find("medium 0.5"),
+            std::string::npos);
+}
+
+// Long keys and units never run into the next column: every "default:" starts at the same column.
+TEST(Config, SchemaColumnsAreAligned) {
+  std::istringstream in(schema_text());
+  std::string line;
+  std::size_t col = std::string::npos;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    const std::size_t at = line.find("default: ");
+    if (at == std::string::npos) continue;
+    if (col == std::string::npos) col = at;
+    EXPECT_EQ(at, col) << line;
+    EXPECT_EQ(line[at - 1], ' ') << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 50);
 }
