@@ -327,10 +327,10 @@ int run_command(const RunOptions& opt) {
         last = now;
         const double el = std::chrono::duration<double>(now - t0).count();
         const double frac = static_cast<double>(k + 1 - first) / static_cast<double>(cfg.steps - first);
-        std::printf("step %llu/%llu (%.1f %%)  t = %.6g s  %.3g M particle-steps/s  ETA %s\n",
+        std::printf("step %llu/%llu (%.1f %%)  t = %.6g s  %.3g M particle-steps/s  ETA %s  [%s]\n",
                     static_cast<unsigned long long>(k + 1), static_cast<unsigned long long>(cfg.steps),
                     100.0 * (k + 1) / cfg.steps, sim.counters().time, particle_steps / el / 1e6,
-                    hms(el / frac - el).c_str());
+                    hms(el / frac - el).c_str(), sim.timers().top(3).c_str());
         std::fflush(stdout);
       }
     }
@@ -356,6 +356,12 @@ int run_command(const RunOptions& opt) {
       for (int r = 0; r < exchange->slabs().ranks(); ++r) faces.push_back(exchange->slabs().lo(r));
       faces.push_back(exchange->slabs().hi(exchange->slabs().ranks() - 1));
     }
+    // Wall-clock seconds per step phase, the slowest rank's (rank 0's own in the progress line).
+    nlohmann::json phases = nlohmann::json::object();
+    for (int ph = 0; ph < static_cast<int>(Phase::kCount); ++ph) {
+      const double sec = sim.timers().seconds[ph];
+      phases[phase_name(static_cast<Phase>(ph))] = exchange ? exchange->max_all(sec) : sec;
+    }
     nlohmann::json j = {
         {"sid_version", "0.1.0"},
         {"config", fs::absolute(config_path).string()},
@@ -373,6 +379,7 @@ int run_command(const RunOptions& opt) {
         {"simulated_time_s", c.time},
         {"wall_time_s", wall},
         {"particle_steps_per_second", wall > 0 ? particle_steps / wall : 0.0},
+        {"phase_seconds", phases},
         {"neighbor_rebuilds", c.rebuilds},
         {"lost_particles", lost},
         {"movers_removed", movers_removed},

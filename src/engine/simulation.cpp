@@ -1,12 +1,48 @@
 #include "engine/simulation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <sstream>
 #include <string>
 
 namespace sid {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+// Adds the time since `t` to phase p and restarts `t`.
+inline void lap(PhaseTimers& tm, Phase p, Clock::time_point& t) {
+  const Clock::time_point now = Clock::now();
+  tm.seconds[static_cast<int>(p)] += std::chrono::duration<double>(now - t).count();
+  t = now;
+}
+}  // namespace
+
+const char* phase_name(Phase p) {
+  static const char* names[] = {"kick_drift",  "neighbor",     "halo",        "before_force",
+                                "pair_forces", "mover_forces", "wall_forces", "body_forces",
+                                "observers",   "kick",         "after_step"};
+  return names[static_cast<int>(p)];
+}
+
+double PhaseTimers::total() const {
+  double t = 0;
+  for (double s : seconds) t += s;
+  return t;
+}
+
+std::string PhaseTimers::top(int n) const {
+  std::array<int, static_cast<int>(Phase::kCount)> order{};
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return seconds[a] > seconds[b]; });
+  const double all = total();
+  std::ostringstream o;
+  for (int k = 0; k < n && k < static_cast<int>(order.size()) && all > 0; ++k)
+    o << (k ? ", " : "") << phase_name(static_cast<Phase>(order[k])) << " "
+      << static_cast<int>(std::lround(100 * seconds[order[k]] / all)) << " %";
+  return o.str();
+}
 
 Simulation::Simulation(SimulationSettings settings, MaterialTable materials)
     : settings_(std::move(settings)), materials_(std::move(materials)) {
@@ -190,19 +226,36 @@ bool Simulation::needs_rebuild() const {
   return ex_ ? ex_->any(local) : local;  // a global decision: every rank rebuilds at the same step
 }
 
-void Simulation::compute_forces(bool update) {
+void Simulation::compute_forces(bool update, bool record) {
   c_.last = ForcePassStats{};
+  Clock::time_point t = Clock::now();
   zero_forces(store_);
-  compute_pair_forces(store_, nl_, settings_.domain, materials_, settings_.dt, update, c_.last);
-  movers_.compute(store_, nl_, settings_.domain, materials_, settings_.dt, update, c_.last);
-  compute_wall_forces(store_, walls_, wall_cand_, materials_, settings_.dt, update, c_.last);
+  const Domain& d = settings_.domain;
+  const double dt = settings_.dt;
+  if (record) {
+    contacts_.records.clear();
+    compute_pair_forces(store_, nl_, d, materials_, dt, update, c_.last, contacts_);
+    lap(timers_, Phase::kPairForces, t);
+    movers_.compute(store_, nl_, d, materials_, dt, update, c_.last, contacts_);
+    lap(timers_, Phase::kMoverForces, t);
+    compute_wall_forces(store_, walls_, wall_cand_, materials_, dt, update, c_.last, contacts_);
+  } else {
+    compute_pair_forces(store_, nl_, d, materials_, dt, update, c_.last);
+    lap(timers_, Phase::kPairForces, t);
+    movers_.compute(store_, nl_, d, materials_, dt, update, c_.last);
+    lap(timers_, Phase::kMoverForces, t);
+    compute_wall_forces(store_, walls_, wall_cand_, materials_, dt, update, c_.last);
+  }
+  lap(timers_, Phase::kWallForces, t);
   add_gravity(store_, settings_.gravity);
   if (settings_.viscous > 0) add_viscous(store_, settings_.viscous);
   apply_freeze(store_);
+  lap(timers_, Phase::kBodyForces, t);
 }
 
 void Simulation::step() {
   if (!ready_) setup();
+  Clock::time_point t = Clock::now();
   const double dt = settings_.dt, dtf = 0.5 * dt;
   const std::size_t n = store_.n_owned();
   const bool count_movers = settings_.movers_trigger_rebuild;
@@ -228,14 +281,27 @@ void Simulation::step() {
   }
   max_drift2_ = drift2;
   mover_left_box_ = mover_out;
+  lap(timers_, Phase::kKickDrift, t);
   if (needs_rebuild()) {
     rebuild();
+    lap(timers_, Phase::kNeighbor, t);
   } else {
     if (ex_) ex_->forward(store_, dt);
     images_.update(store_);
+    lap(timers_, Phase::kHalo, t);
   }
-  compute_forces(true);
+  for (auto& hook : before_force_) hook(*this);
+  lap(timers_, Phase::kBeforeForce, t);
+  const std::uint64_t next = c_.step + 1;
+  bool record = false;
+  for (const Observer& o : observers_) record |= next % o.every == 0;
+  compute_forces(true, record);
   c_.stale_springs += c_.last.stale_springs;
+  t = Clock::now();
+  if (record)
+    for (const Observer& o : observers_)
+      if (next % o.every == 0) o.fn(*this, contacts_.records);
+  lap(timers_, Phase::kObservers, t);
   const std::size_t m = store_.n_owned();
   for (std::size_t i = 0; i < m; ++i) {
     const double dtfm = dtf / store_.mass[i];
@@ -245,6 +311,9 @@ void Simulation::step() {
   }
   ++c_.step;
   c_.time = static_cast<double>(c_.step) * dt;  // no drift from repeated addition
+  lap(timers_, Phase::kKick, t);
+  for (auto& hook : after_step_) hook(*this);
+  lap(timers_, Phase::kAfterStep, t);
 }
 
 void Simulation::run(std::uint64_t n, const std::function<void(const Simulation&)>& each) {

@@ -1,6 +1,7 @@
 #pragma once
 // The time-stepping engine on one rank: velocity Verlet as LIGGGHTS nve/sphere, Verlet-list rebuilds with
 // history carry-over, periodic images, walls, gravity, freeze, kinematic movers.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -51,6 +52,35 @@ struct StepCounters {
   ForcePassStats last;               // of the latest force pass
 };
 
+class Simulation;
+
+// The phases of one step, in order (docs/design.md "One time step"). Each has a wall-clock timer.
+enum class Phase : int {
+  kKickDrift,    // first half kick, drift, skin and mover-box checks
+  kNeighbor,     // rebuild (save histories, wrap, migrate, halo, images, lists) when the skin says so
+  kHalo,         // otherwise: halo forward and periodic image refresh
+  kBeforeForce,  // drivers' hooks
+  kPairForces,   // the Verlet-list pair pass
+  kMoverForces,  // contacts of kinematic movers
+  kWallForces,   // plane walls
+  kBodyForces,   // gravity, viscous damping, freeze
+  kObservers,    // contact observers of this step
+  kKick,         // second half kick
+  kAfterStep,    // end-of-step hooks
+  kCount
+};
+const char* phase_name(Phase p);
+struct PhaseTimers {
+  std::array<double, static_cast<int>(Phase::kCount)> seconds{};
+  double total() const;
+  // The n largest phases as "pair_forces 61 %, neighbor 14 %" (for progress lines).
+  std::string top(int n) const;
+};
+
+// A contact observer sees every contact of the force pass of each step that is a multiple of `every`
+// (after the pass, in pass order: pairs, then movers, then walls), without a second evaluation.
+using ContactObserver = std::function<void(const Simulation&, const std::vector<ContactRecord>&)>;
+
 class Simulation {
  public:
   Simulation(SimulationSettings settings, MaterialTable materials);
@@ -78,6 +108,16 @@ class Simulation {
   void step();
   // Runs n steps, calling `each` after every step when set.
   void run(std::uint64_t n, const std::function<void(const Simulation&)>& each = {});
+
+  // Hook points. Drivers (a piston, a floor drive) act before the force pass of every step; end-of-step hooks
+  // see the finished step. Contact observers see the contacts of the force pass on steps that are multiples
+  // of `every` (counted by the step number being completed).
+  void add_before_force(std::function<void(Simulation&)> hook) { before_force_.push_back(std::move(hook)); }
+  void add_after_step(std::function<void(const Simulation&)> hook) { after_step_.push_back(std::move(hook)); }
+  void add_contact_observer(std::uint64_t every, ContactObserver observer) {
+    observers_.push_back({every == 0 ? 1 : every, std::move(observer)});
+  }
+  const PhaseTimers& timers() const { return timers_; }
   // Re-run setup after particles or flags were changed between stages.
   void mark_dirty() { ready_ = false; }
 
@@ -109,7 +149,8 @@ class Simulation {
   void classify_and_size();
   // Saves the pair histories by id before the store changes under the list (ghosts cleared, grains removed).
   void save_histories_once();
-  void compute_forces(bool update);
+  // The force pass; `record` collects every contact for the observers.
+  void compute_forces(bool update, bool record = false);
   bool needs_rebuild() const;
   void check_lost();
 
@@ -124,6 +165,15 @@ class Simulation {
   double max_drift2_ = 0;        // largest squared displacement since the last build, from the drift loop
   bool mover_left_box_ = false;  // a kinematic mover crossed a bounded face during the last drift
   StepCounters c_;
+  PhaseTimers timers_;
+  std::vector<std::function<void(Simulation&)>> before_force_;
+  std::vector<std::function<void(const Simulation&)>> after_step_;
+  struct Observer {
+    std::uint64_t every;
+    ContactObserver fn;
+  };
+  std::vector<Observer> observers_;
+  ContactBuffer contacts_;  // the recorded contacts of the current step
   DomainExchange* ex_ = nullptr;
   double range_ = 0;  // pair cutoff + skin
   bool ready_ = false;

@@ -29,6 +29,16 @@ SID_HOT_INLINE bool canonical_contact(const ParticleStore& s, std::size_t i, std
                             s.radius[j], s.mass[j], s.frozen(j), pc, torsion, dt, h, out, update);
 }
 
+// x_i - x_j at the image of j relative to i (the contact's branch vector, for observers).
+Vec3 branch_of(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d) {
+  Vec3 xj = s.x[j];
+  for (int a = 0; a < 3; ++a) {
+    const int code = s.img[j][a] - s.img[i][a];
+    if (code != 0) xj[a] += code * d.length(a);
+  }
+  return s.x[i] - xj;
+}
+
 }  // namespace
 
 void zero_forces(ParticleStore& s) {
@@ -36,8 +46,9 @@ void zero_forces(ParticleStore& s) {
   std::fill(s.t.begin(), s.t.end(), Vec3::Zero());
 }
 
+template <class Sink>
 void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
-                         double dt, bool update, ForcePassStats& st) {
+                         double dt, bool update, ForcePassStats& st, Sink& sink) {
   const HistoryMode mode = mt.interaction().history;
   // Pass 1 (branch-free): compress the entries that may touch. About 2/3 of the Verlet entries are apart;
   // testing them inside the kernel loop costs a mispredicted branch each.
@@ -94,9 +105,16 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       s.t[i] += out.torque_i;
       s.t[j] += out.torque_j;
       ++st.contacts;
+      if constexpr (Sink::kRecords)
+        sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
+                  branch_of(s, i, j, d), out.normal_force, out.overlap});
     }
   }
 }
+template void compute_pair_forces(ParticleStore&, NeighborList&, const Domain&, const MaterialTable&, double,
+                                  bool, ForcePassStats&, NoContacts&);
+template void compute_pair_forces(ParticleStore&, NeighborList&, const Domain&, const MaterialTable&, double,
+                                  bool, ForcePassStats&, ContactBuffer&);
 
 void MoverContacts::index(const ParticleStore& s) {
   movers_.clear();
@@ -108,8 +126,9 @@ void MoverContacts::index(const ParticleStore& s) {
   prune_at_next_pass_ = true;
 }
 
+template <class Sink>
 void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Domain& d,
-                            const MaterialTable& mt, double dt, bool update, ForcePassStats& st) {
+                            const MaterialTable& mt, double dt, bool update, ForcePassStats& st, Sink& sink) {
   const CellGrid& g = nl.grid;
   const HistoryMode mode = mt.interaction().history;
   const std::uint32_t pass = nl.pass;  // the pair pass of this force pass numbers it
@@ -149,6 +168,9 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
               }
               ++st.contacts;
               history_[key] = TrackedHistory{h, pass};
+              if constexpr (Sink::kRecords)
+                sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
+                          branch_of(s, i, j, d), out.normal_force, out.overlap});
             }
           }
         }
@@ -161,6 +183,11 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
   }
 }
 
+template void MoverContacts::compute(ParticleStore&, const NeighborList&, const Domain&, const MaterialTable&,
+                                     double, bool, ForcePassStats&, NoContacts&);
+template void MoverContacts::compute(ParticleStore&, const NeighborList&, const Domain&, const MaterialTable&,
+                                     double, bool, ForcePassStats&, ContactBuffer&);
+
 WallCandidates wall_candidates(const ParticleStore& s, const std::vector<PlaneWall>& walls, double skin) {
   WallCandidates c(walls.size());
   for (std::size_t q = 0; q < walls.size(); ++q)
@@ -172,8 +199,9 @@ WallCandidates wall_candidates(const ParticleStore& s, const std::vector<PlaneWa
   return c;
 }
 
+template <class Sink>
 void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, const WallCandidates& cand,
-                         const MaterialTable& mt, double dt, bool update, ForcePassStats& st) {
+                         const MaterialTable& mt, double dt, bool update, ForcePassStats& st, Sink& sink) {
   const int nw = static_cast<int>(walls.size());
   ContactOutput out;
   for (int q = 0; q < nw; ++q) {
@@ -195,10 +223,16 @@ void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, 
         s.f[i] += out.force_i;
         s.t[i] += out.torque_i;
         ++st.contacts;
+        if constexpr (Sink::kRecords)
+          sink.add({i, -1 - q, out.force_i, dist * wall.normal, out.normal_force, out.overlap});
       }
     }
   }
 }
+template void compute_wall_forces(ParticleStore&, const std::vector<PlaneWall>&, const WallCandidates&,
+                                  const MaterialTable&, double, bool, ForcePassStats&, NoContacts&);
+template void compute_wall_forces(ParticleStore&, const std::vector<PlaneWall>&, const WallCandidates&,
+                                  const MaterialTable&, double, bool, ForcePassStats&, ContactBuffer&);
 
 void add_gravity(ParticleStore& s, const Vec3& g) {
   for (std::size_t i = 0; i < s.n_owned(); ++i) s.f[i] += s.mass[i] * g;

@@ -13,6 +13,28 @@
 
 namespace sid {
 
+// One contact of a force pass as observers see it (sensors, stress): i and j are store indices, i the lower
+// global id; j < 0 marks wall -(j + 1); a mover contact has i or j a mover. force_i acts on i (j gets
+// -force_i).
+struct ContactRecord {
+  std::int32_t i, j;
+  Vec3 force_i;
+  Vec3 branch;          // x_i - x_j at the image that touches (pairs), or the wall normal times the distance
+  double normal_force;  // F_n of the normal model (spring + damping, no cohesion)
+  double overlap;
+};
+// Where a force pass reports its contacts. The pass is a template on the sink, so the default (NoContacts)
+// compiles to the plain loop and an observing pass pays one inlined push per contact, no virtual call.
+struct NoContacts {
+  static constexpr bool kRecords = false;
+  SID_HOT_INLINE void add(const ContactRecord&) {}
+};
+struct ContactBuffer {
+  static constexpr bool kRecords = true;
+  std::vector<ContactRecord> records;
+  SID_HOT_INLINE void add(const ContactRecord& r) { records.push_back(r); }
+};
+
 struct ForcePassStats {
   std::size_t contacts = 0;  // touching pairs and wall contacts seen (ghost-side duplicates included)
   // Pair and mover contacts that re-formed while springs of an earlier touch were still stored: resumed in
@@ -30,8 +52,14 @@ class MoverContacts {
   // Call after index() when the build replays a checkpointed one (the original run pruned already).
   void skip_next_prune() { prune_at_next_pass_ = false; }
   // Call right after compute_pair_forces of the same force pass (it numbers the pass).
+  template <class Sink = NoContacts>
   void compute(ParticleStore& s, const NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
-               bool update, ForcePassStats& st);
+               bool update, ForcePassStats& st, Sink& sink);
+  void compute(ParticleStore& s, const NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
+               bool update, ForcePassStats& st) {
+    NoContacts none;
+    compute(s, nl, d, mt, dt, update, st, none);
+  }
   std::size_t active() const { return history_.size(); }
   const std::map<PairKey, TrackedHistory>& histories() const { return history_; }
   std::map<PairKey, TrackedHistory>& histories() { return history_; }
@@ -48,13 +76,26 @@ void zero_forces(ParticleStore& s);
 void for_each_pair_contact(const ParticleStore& s, const NeighborList& nl, const Domain& d,
                            const MaterialTable& mt, double dt,
                            const std::function<void(std::size_t, std::size_t, const Vec3&)>& f);
+template <class Sink = NoContacts>
 void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
-                         double dt, bool update, ForcePassStats& st);
+                         double dt, bool update, ForcePassStats& st, Sink& sink);
+inline void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
+                                double dt, bool update, ForcePassStats& st) {
+  NoContacts none;
+  compute_pair_forces(s, nl, d, mt, dt, update, st, none);
+}
 // Particles that may touch each wall before the next rebuild (centre within R + skin of the plane).
 using WallCandidates = std::vector<std::vector<std::int32_t>>;
 WallCandidates wall_candidates(const ParticleStore& s, const std::vector<PlaneWall>& walls, double skin);
+template <class Sink = NoContacts>
 void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, const WallCandidates& cand,
-                         const MaterialTable& mt, double dt, bool update, ForcePassStats& st);
+                         const MaterialTable& mt, double dt, bool update, ForcePassStats& st, Sink& sink);
+inline void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls,
+                                const WallCandidates& cand, const MaterialTable& mt, double dt, bool update,
+                                ForcePassStats& st) {
+  NoContacts none;
+  compute_wall_forces(s, walls, cand, mt, dt, update, st, none);
+}
 void add_gravity(ParticleStore& s, const Vec3& g);
 void add_viscous(ParticleStore& s, double gamma);
 void apply_freeze(ParticleStore& s);
