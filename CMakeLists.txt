@@ -107,6 +107,7 @@ endif()
 # The MPI seam: slab exchange and parallel output.
 add_library(sid_parallel STATIC
   decomposition/mpi_slab_exchange.cpp
+  decomposition/mpi_communicator.cpp
   io/parallel_output.cpp
   io/h5md_snapshot.cpp
   io/checkpoint.cpp

@@ -60,7 +60,7 @@ std::vector<T> exchange_with(MPI_Comm comm, int peer_send, const std::vector<T>&
 }  // namespace
 
 MpiSlabExchange::MpiSlabExchange(MPI_Comm comm, SlabDecomposition slabs, int n_walls)
-    : comm_(comm), slabs_(std::move(slabs)), n_walls_(n_walls) {
+    : comm_(comm), mpi_(comm), slabs_(std::move(slabs)), n_walls_(n_walls) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
   if (slabs_.ranks() != size_) throw std::invalid_argument("slab count differs from the rank count");
@@ -70,22 +70,11 @@ MpiSlabExchange::MpiSlabExchange(MPI_Comm comm, SlabDecomposition slabs, int n_w
   right_ = slabs_.right(rank_);
 }
 
-double MpiSlabExchange::max_all(double v) {
-  double r = v;
-  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, comm_);
-  return r;
-}
-
-std::int64_t MpiSlabExchange::sum_all(std::int64_t v) {
-  long long a = v, r = 0;
-  MPI_Allreduce(&a, &r, 1, MPI_LONG_LONG, MPI_SUM, comm_);
-  return r;
-}
-
-double MpiSlabExchange::sum_all_double(double v) {
-  double r = 0;
-  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, comm_);
-  return r;
+std::vector<double> MpiSlabExchange::slab_faces() const {
+  std::vector<double> f;
+  for (int r = 0; r < slabs_.ranks(); ++r) f.push_back(slabs_.lo(r));
+  f.push_back(slabs_.hi(slabs_.ranks() - 1));
+  return f;
 }
 
 namespace {

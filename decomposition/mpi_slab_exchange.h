@@ -9,6 +9,7 @@
 
 #include "decomposition/domain_exchange.h"
 #include "decomposition/load_balance.h"
+#include "decomposition/mpi_communicator.h"
 #include "decomposition/slab_decomposition.h"
 
 namespace sid {
@@ -21,11 +22,7 @@ class MpiSlabExchange final : public DomainExchange {
   static std::unique_ptr<MpiSlabExchange> channel(MPI_Comm comm, const Domain& d, double range, int n_walls,
                                                   const RebalancePolicy& policy);
 
-  int rank() const override { return rank_; }
-  int size() const override { return size_; }
-  double max_all(double v) override;
-  std::int64_t sum_all(std::int64_t v) override;
-  double sum_all_double(double v);
+  Communicator& comm() override { return mpi_; }
   bool owns(const Vec3& x) const override { return slabs_.owner(x[0]) == rank_; }
   void migrate(ParticleStore& s, SavedHistories& saved, MoverHistories& movers) override;
   void build_halo(ParticleStore& s, double range) override;
@@ -33,15 +30,17 @@ class MpiSlabExchange final : public DomainExchange {
   void maybe_rebalance(const ParticleStore& s, std::uint64_t step) override;
   // Rebalancing: policy (every N rebuilds or above an imbalance) and what happened (one line each).
   void set_policy(const RebalancePolicy& p) { policy_ = p; }
-  const std::vector<std::string>& balance_log() const { return log_; }
-  double imbalance() const { return imbalance_; }
+  const std::vector<std::string>& balance_log() const override { return log_; }
+  double imbalance() const override { return imbalance_; }
   // Halo ghosts received from the two neighbor slabs at the last rebuild (each refreshed every step with
   // 9 doubles = 72 bytes).
-  std::size_t halo_ghosts() const { return ghosts_from_left_ + ghosts_from_right_; }
+  std::size_t halo_ghosts() const override { return ghosts_from_left_ + ghosts_from_right_; }
+  std::vector<double> slab_faces() const override;
   const SlabDecomposition& slabs() const { return slabs_; }
 
  private:
   MPI_Comm comm_;
+  MpiCommunicator mpi_;
   int rank_ = 0, size_ = 1;
   SlabDecomposition slabs_;
   int n_walls_ = 0;

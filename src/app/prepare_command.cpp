@@ -12,10 +12,10 @@
 #include <memory>
 
 #include "analysis/slice_packing.h"
+#include "app/exchange_setup.h"
 #include "app/format_duration.h"
 #include "app/stop_signal.h"
 #include "channel/channel_fill.h"
-#include "decomposition/mpi_slab_exchange.h"
 #include "decomposition/voronoi_parallel.h"
 #include "engine/simulation.h"
 #include "engine/time_step.h"
@@ -175,22 +175,10 @@ int prepare_command(const PrepareOptions& opt) {
     }
     catch_stop_signals(true);
     Simulation sim(cfg.sim, stage == "fill" ? fill_mt : final_mt);
-    std::unique_ptr<MpiSlabExchange> exchange;
-    if (ranks > 1) {
-      // rebalance_every = 0 switches both triggers off.
-      const RebalancePolicy policy = cfg.rebalance_every > 0
-                                         ? RebalancePolicy{cfg.rebalance_every, cfg.rebalance_imbalance}
-                                         : RebalancePolicy{0, 0.0};
-      try {
-        exchange = MpiSlabExchange::channel(comm, d, 2.0 * r_max + cfg.sim.skin,
-                                            static_cast<int>(cfg.sim.walls.size()), policy);
-      } catch (const std::invalid_argument& e) {
-        throw ConfigError(std::string("cannot split the channel over ") + std::to_string(ranks) +
-                          " ranks: " + e.what());
-      }
-      sim.set_exchange(exchange.get());
-    }
-    auto keep = [&](const Vec3& x) { return !exchange || exchange->owns(x); };
+    const std::unique_ptr<DomainExchange> exchange = make_exchange(comm, cfg, d, r_max);
+    sim.set_exchange(exchange.get());
+    Communicator& cm = exchange->comm();
+    auto keep = [&](const Vec3& x) { return exchange->owns(x); };
     std::int64_t placed = 0;
     FillLattice lat;
     if (P.from.empty())  // enough grains for the target height at the preset's packing (+8 % for the shave)
@@ -232,19 +220,18 @@ int prepare_command(const PrepareOptions& opt) {
       GlobalSettle gs;
       double top = -1e300;
       for (std::size_t i = 0; i < sim.store().n_owned(); ++i) top = std::max(top, sim.store().x[i][2]);
-      gs.max_speed = exchange ? exchange->max_all(st.max_speed) : st.max_speed;
-      gs.top = exchange ? exchange->max_all(top) : top;
-      const double ke = exchange ? exchange->sum_all_double(st.kinetic_sum) : st.kinetic_sum;
-      gs.free = exchange ? exchange->sum_all(static_cast<std::int64_t>(st.free_count))
-                         : static_cast<std::int64_t>(st.free_count);
+      gs.max_speed = cm.max_all(st.max_speed);
+      gs.top = cm.max_all(top);
+      const double ke = cm.sum_all_double(st.kinetic_sum);
+      gs.free = cm.sum_all(static_cast<std::int64_t>(st.free_count));
       gs.mean_kinetic = gs.free > 0 ? ke / static_cast<double>(gs.free) : 0.0;
-      const double vz = exchange ? exchange->sum_all_double(st.vz_sum) : st.vz_sum;
+      const double vz = cm.sum_all_double(st.vz_sum);
       gs.mean_vz = gs.free > 0 ? vz / static_cast<double>(gs.free) : 0.0;
-      const double fn = exchange ? exchange->sum_all_double(st.net_force_sum) : st.net_force_sum;
-      const double wt = exchange ? exchange->sum_all_double(st.weight_sum) : st.weight_sum;
+      const double fn = cm.sum_all_double(st.net_force_sum);
+      const double wt = cm.sum_all_double(st.weight_sum);
       gs.unbalanced = wt > 0 ? fn / wt : 0.0;
       const std::int64_t mv = count_faster(sim, v_tol);
-      gs.moving = exchange ? exchange->sum_all(mv) : mv;
+      gs.moving = cm.sum_all(mv);
       return gs;
     };
     if (!quiet) {
@@ -283,11 +270,9 @@ int prepare_command(const PrepareOptions& opt) {
     // Runs up to n steps, printing progress with an ETA from the stage's expected length. Returns the steps
     // done: fewer than n when a stop signal reached any rank (all ranks stop at the same step).
     auto advance = [&](std::uint64_t n, const char* stage_name, double expected_total, double done_before) {
-      const std::int64_t grains = exchange
-                                      ? exchange->sum_all(static_cast<std::int64_t>(sim.store().n_owned()))
-                                      : static_cast<std::int64_t>(sim.store().n_owned());
+      const std::int64_t grains = cm.sum_all(static_cast<std::int64_t>(sim.store().n_owned()));
       for (std::uint64_t k = 0; k < n; ++k) {
-        if (stop_requested(exchange.get(), sim.counters().step)) return k;
+        if (stop_requested(cm, sim.counters().step)) return k;
         sim.step();
         particle_steps += static_cast<double>(grains);
         ++total_steps;
@@ -344,7 +329,7 @@ int prepare_command(const PrepareOptions& opt) {
         // Landed: fewer than 1 in 100 grains still move faster than a tenth of the arrival speed (a few
         // splashed grains may still fly; those above the bed are shaved, the rest land while settling).
         const std::int64_t fast = count_faster(sim, 0.1 * v_arrive);
-        const std::int64_t n_fast = exchange ? exchange->sum_all(fast) : fast;
+        const std::int64_t n_fast = cm.sum_all(fast);
         // Not before the top of the column can have arrived (a column released at rest has nothing fast yet).
         const bool arrived = static_cast<double>(fill_steps) * dt >= (v_arrive - speed) / std::max(g, 1e-12);
         if (arrived && n_fast * 100 <= gs.free) break;
@@ -358,8 +343,7 @@ int prepare_command(const PrepareOptions& opt) {
       stage = "settle";
       if (P.shave) {
         const std::size_t gone = sim.remove_above(d.lo[2] + height);
-        const std::int64_t total =
-            exchange ? exchange->sum_all(static_cast<std::int64_t>(gone)) : static_cast<std::int64_t>(gone);
+        const std::int64_t total = cm.sum_all(static_cast<std::int64_t>(gone));
         if (!quiet)
           std::printf("sid prepare: landed after %llu steps; shaved %lld grains above %.4g m\n",
                       static_cast<unsigned long long>(fill_steps), static_cast<long long>(total),
@@ -428,7 +412,7 @@ int prepare_command(const PrepareOptions& opt) {
     }
 
     // Measurements on the gathered state: slice packing (exact sphere volumes), surface, delta0(depth).
-    const DumpFrame frame = exchange ? gather_frame(dump_frame(sim), comm) : dump_frame(sim);
+    const DumpFrame frame = gather_frame(dump_frame(sim), cm);
     double surface = 0;
     nlohmann::json j;
     if (root) {
@@ -456,8 +440,8 @@ int prepare_command(const PrepareOptions& opt) {
     // The packing fraction the paper reports: radical Voronoi cells (Voro++) over the same region.
     VoronoiPackingOptions vo;
     vo.h_surface = surface;
-    const double slab_lo = exchange ? exchange->slabs().lo(rank) : d.lo[0];
-    const double slab_hi = exchange ? exchange->slabs().hi(rank) : d.hi[0];
+    const std::vector<double> faces = exchange->slab_faces();
+    const double slab_lo = faces[rank], slab_hi = faces[rank + 1];
     const ParallelVoronoi vor = parallel_voronoi_packing(sim.store(), slab_lo, slab_hi, d, comm, vo);
     if (root) {
       std::ofstream vf(out / "packing_voronoi.csv");
@@ -475,11 +459,9 @@ int prepare_command(const PrepareOptions& opt) {
     const int nbins = std::max(1, static_cast<int>(std::ceil((surface - d.lo[2]) / bin)));
     const double mx_lo = d.lo[0] + 0.25 * d.length(0), mx_hi = d.hi[0] - 0.25 * d.length(0);
     OverlapBins ob = pair_overlaps_by_depth(sim, surface, bin, nbins, mx_lo, mx_hi);
-    if (exchange) {
-      MPI_Allreduce(MPI_IN_PLACE, ob.sum.data(), nbins, MPI_DOUBLE, MPI_SUM, comm);
-      MPI_Allreduce(MPI_IN_PLACE, ob.count.data(), nbins, MPI_DOUBLE, MPI_SUM, comm);
-      MPI_Allreduce(MPI_IN_PLACE, ob.stress_zz.data(), nbins, MPI_DOUBLE, MPI_SUM, comm);
-    }
+    cm.sum(ob.sum);
+    cm.sum(ob.count);
+    cm.sum(ob.stress_zz);
     const std::int64_t n_final = static_cast<std::int64_t>(frame.atoms.size());
     if (root) {
       const double phi = j["phi0"].get<double>();

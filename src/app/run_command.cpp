@@ -11,9 +11,9 @@
 #include <memory>
 #include <sstream>
 
+#include "app/exchange_setup.h"
 #include "app/format_duration.h"
 #include "app/stop_signal.h"
-#include "decomposition/mpi_slab_exchange.h"
 #include "engine/generators.h"
 #include "engine/simulation.h"
 #include "io/checkpoint.h"
@@ -145,21 +145,9 @@ int run_command(const RunOptions& opt) {
     MaterialTable mt(cfg.species, cfg.interaction);
     Simulation sim(cfg.sim, mt);
     // Slabs along x, one per rank; faces snap to columns one pair cutoff + skin wide.
-    std::unique_ptr<MpiSlabExchange> exchange;
-    if (ranks > 1) {
-      // rebalance_every = 0 switches both triggers off.
-      const RebalancePolicy policy = cfg.rebalance_every > 0
-                                         ? RebalancePolicy{cfg.rebalance_every, cfg.rebalance_imbalance}
-                                         : RebalancePolicy{0, 0.0};
-      try {
-        exchange = MpiSlabExchange::channel(comm, cfg.sim.domain, 2.0 * r_max + cfg.sim.skin,
-                                            static_cast<int>(cfg.sim.walls.size()), policy);
-      } catch (const std::invalid_argument& e) {
-        throw ConfigError(std::string("cannot split the domain over ") + std::to_string(ranks) +
-                          " ranks: " + e.what());
-      }
-      sim.set_exchange(exchange.get());
-    }
+    const std::unique_ptr<DomainExchange> exchange = make_exchange(comm, cfg, cfg.sim.domain, r_max);
+    sim.set_exchange(exchange.get());
+    Communicator& cm = exchange->comm();
     if (!restart_file.empty()) {
       try {
         sim.restore(restart);
@@ -169,7 +157,7 @@ int run_command(const RunOptions& opt) {
     } else if (!cfg.initial.empty()) {
       sim.store().reserve(data.atoms.size());
       for (const auto& a : data.atoms)
-        if (!exchange || exchange->owns(a.x))  // every rank reads the file and keeps its own slab
+        if (exchange->owns(a.x))  // every rank reads the file and keeps its own slab
           sim.add_particle(a.id, a.type - 1, 0.5 * a.diameter, a.density, a.x, a.v, a.w);
     } else {
       const std::int64_t placed = generate_particles(sim, *cfg.generate);
@@ -179,8 +167,7 @@ int run_command(const RunOptions& opt) {
                           " non-overlapping particles in the region");
     }
     ParticleStore& s = sim.store();
-    if (exchange &&
-        restart_file.empty()) {  // generators run identically on every rank; keep this slab's part
+    if (restart_file.empty()) {  // generators run identically on every rank; keep this slab's part
       std::vector<std::size_t> foreign;
       for (std::size_t i = 0; i < s.n_owned(); ++i)
         if (!exchange->owns(s.x[i])) foreign.push_back(i);
@@ -205,7 +192,7 @@ int run_command(const RunOptions& opt) {
     // Time-step check at the impact speed.
     double speed = cfg.impact_speed;
     if (speed <= 0) {
-      const double vmax = exchange ? exchange->max_all(max_speed(s)) : max_speed(s);
+      const double vmax = cm.max_all(max_speed(s));
       speed = std::max(vmax, std::sqrt(2.0 * cfg.sim.gravity.norm() * cfg.sim.domain.length(2)));
       if (speed <= 0) speed = 1.0;
       cfg.impact_speed = speed;
@@ -220,9 +207,9 @@ int run_command(const RunOptions& opt) {
     // Global views of per-rank results.
     auto global_energy = [&] {
       const EnergyReport e = energy_report(sim);
-      return exchange ? reduce_energy(e, comm) : e;
+      return reduce_energy(e, cm);
     };
-    auto global_count = [&](std::int64_t v) { return exchange ? exchange->sum_all(v) : v; };
+    auto global_count = [&](std::int64_t v) { return cm.sum_all(v); };
     const std::string config_text = config_echo(cfg);
     auto snapshot = [&] {
       if (root) fs::create_directories(out / "snapshots");
@@ -232,7 +219,7 @@ int run_command(const RunOptions& opt) {
                     static_cast<unsigned long long>(sim.counters().step));
       write_h5md_snapshot((out / "snapshots" / name).string(), sim, comm, config_text);
     };
-    auto global_frame = [&] { return exchange ? gather_frame(dump_frame(sim), comm) : dump_frame(sim); };
+    auto global_frame = [&] { return gather_frame(dump_frame(sim), cm); };
 
     // Checkpoints: checkpoints/step_<N>.h5, the newest checkpoint_keep kept.
     auto checkpoint = [&] {
@@ -312,7 +299,7 @@ int run_command(const RunOptions& opt) {
           sim.counters().step < cfg.steps)
         checkpoint();
       // Every rank stops at the same step boundary, whichever of them got the signal.
-      if (stop_requested(exchange.get(), sim.counters().step)) {
+      if (stop_requested(cm, sim.counters().step)) {
         if (traj) std::fclose(traj);
         thermo.flush();
         const std::string path = checkpoint();
@@ -347,20 +334,14 @@ int run_command(const RunOptions& opt) {
     const std::int64_t lost = global_count(static_cast<std::int64_t>(c.lost));
     const std::int64_t movers_removed = global_count(static_cast<std::int64_t>(c.movers_removed));
     const std::int64_t contacts = global_count(static_cast<std::int64_t>(c.last.contacts));
-    const std::int64_t halo = exchange ? global_count(static_cast<std::int64_t>(exchange->halo_ghosts())) : 0;
-    const double halo_max = exchange ? exchange->max_all(static_cast<double>(exchange->halo_ghosts())) : 0.0;
-    // Slab faces along x at the end (rank r owns [faces[r], faces[r + 1])).
-    std::vector<double> faces = {cfg.sim.domain.lo[0], cfg.sim.domain.hi[0]};
-    if (exchange) {
-      faces.clear();
-      for (int r = 0; r < exchange->slabs().ranks(); ++r) faces.push_back(exchange->slabs().lo(r));
-      faces.push_back(exchange->slabs().hi(exchange->slabs().ranks() - 1));
-    }
+    const std::int64_t halo = global_count(static_cast<std::int64_t>(exchange->halo_ghosts()));
+    const double halo_max = cm.max_all(static_cast<double>(exchange->halo_ghosts()));
+    const std::vector<double> faces = exchange->slab_faces();  // rank r owns [faces[r], faces[r + 1])
     // Wall-clock seconds per step phase, the slowest rank's (rank 0's own in the progress line).
     nlohmann::json phases = nlohmann::json::object();
     for (int ph = 0; ph < static_cast<int>(Phase::kCount); ++ph) {
       const double sec = sim.timers().seconds[ph];
-      phases[phase_name(static_cast<Phase>(ph))] = exchange ? exchange->max_all(sec) : sec;
+      phases[phase_name(static_cast<Phase>(ph))] = cm.max_all(sec);
     }
     nlohmann::json j = {
         {"sid_version", "0.1.0"},
@@ -368,8 +349,8 @@ int run_command(const RunOptions& opt) {
         {"particles_initial", n0},
         {"particles_final", n_final},
         {"ranks", ranks},
-        {"rebalances", exchange ? exchange->balance_log().size() : 0},
-        {"slab_imbalance", exchange ? exchange->imbalance() : 1.0},
+        {"rebalances", exchange->balance_log().size()},
+        {"slab_imbalance", exchange->imbalance()},
         {"slab_faces_x_m", faces},
         {"halo_ghosts_total", halo},
         {"halo_ghosts_max_per_rank", halo_max},
@@ -395,7 +376,7 @@ int run_command(const RunOptions& opt) {
         {"resumed_from", restart_file},
     };
     if (root) write_json_atomic((out / "summary.json").string(), j);
-    if (!quiet && exchange)
+    if (!quiet)
       for (const std::string& line : exchange->balance_log()) std::printf("sid: %s\n", line.c_str());
     if (!quiet)
       std::printf("sid: done in %.2f s (%.3g M particle-steps/s); results in %s\n", wall,

@@ -4,7 +4,7 @@
 #include <csignal>
 #include <cstdint>
 
-#include "decomposition/domain_exchange.h"
+#include "decomposition/communicator.h"
 
 namespace sid {
 
@@ -22,10 +22,9 @@ inline void catch_stop_signals(bool on) {
 
 // Every rank gets the same answer. Polled every kStopPollSteps steps, so the collective stays off most steps.
 constexpr std::uint64_t kStopPollSteps = 16;
-inline bool stop_requested(DomainExchange* ex, std::uint64_t step) {
+inline bool stop_requested(Communicator& comm, std::uint64_t step) {
   if (step % kStopPollSteps != 0) return false;
-  const bool mine = g_stop_signal != 0;
-  return ex ? ex->any(mine) : mine;
+  return comm.any(g_stop_signal != 0);
 }
 
 }  // namespace sid

@@ -45,7 +45,10 @@ std::string PhaseTimers::top(int n) const {
 }
 
 Simulation::Simulation(SimulationSettings settings, MaterialTable materials)
-    : settings_(std::move(settings)), materials_(std::move(materials)) {
+    : settings_(std::move(settings)),
+      materials_(std::move(materials)),
+      serial_(std::make_unique<SerialExchange>(settings_.domain)),
+      ex_(serial_.get()) {
   for (const auto& name : settings_.walls) {
     if (name.size() != 3 || name[0] < 'x' || name[0] > 'z' ||
         (name.substr(1) != "lo" && name.substr(1) != "hi"))
@@ -116,7 +119,7 @@ void Simulation::classify_and_size() {
     fl &= static_cast<std::uint8_t>(~kMover);
     if ((fl & kFrozen) && !store_.v[i].isZero(0)) fl |= kMover;
   }
-  const double r_max = ex_ ? ex_->max_all(max_radius()) : max_radius();
+  const double r_max = ex_->max_all(max_radius());
   range_ = 2.0 * r_max + settings_.skin;
   const Domain& d = settings_.domain;
   for (int a = 0; a < 3; ++a)
@@ -166,7 +169,7 @@ void Simulation::check_lost() {
     gone.push_back(i);
   }
   // Every rank must stop together, also those that lost nothing.
-  const bool any_error = ex_ ? ex_->any(!error.empty()) : !error.empty();
+  const bool any_error = ex_->any(!error.empty());
   if (any_error)
     throw LostParticleError(error.empty() ? std::string("a particle left the domain on another rank")
                                           : error);
@@ -189,15 +192,13 @@ void Simulation::rebuild() {
         p -= d.length(a);
     }
   // Particles that crossed a slab face go to their new owner with every history that involves them.
-  if (ex_) {
-    ex_->maybe_rebalance(store_, c_.step);
-    ex_->migrate(store_, nl_.saved(), movers_.histories());
-  }
+  ex_->maybe_rebalance(store_, c_.step);
+  ex_->migrate(store_, nl_.saved(), movers_.histories());
   check_lost();
   // Grid over the box plus one interaction range on every side; the top follows the highest particle.
   Vec3 lo = d.lo - Vec3::Constant(range_), hi = d.hi + Vec3::Constant(range_);
   for (std::size_t i = 0; i < store_.n_owned(); ++i) hi[2] = std::max(hi[2], store_.x[i][2] + range_);
-  if (ex_) hi[2] = ex_->max_all(hi[2]);  // one global grid: the ordering keys must agree on every rank
+  hi[2] = ex_->max_all(hi[2]);  // one global grid: the ordering keys must agree on every rank
   const CellGrid grid = CellGrid::covering(lo, hi, range_);
   // Owned particles in cell order for cache locality.
   {
@@ -210,7 +211,7 @@ void Simulation::rebuild() {
     });
     store_.permute_owned(perm);
   }
-  if (ex_) ex_->build_halo(store_, range_);
+  ex_->build_halo(store_, range_);
   images_.build(store_, d, range_);
   nl_.build(store_, d, grid, settings_.skin, materials_.interaction().history);
   movers_.index(store_);
@@ -223,7 +224,7 @@ void Simulation::rebuild() {
 
 bool Simulation::needs_rebuild() const {
   const bool local = max_drift2_ > 0.25 * settings_.skin * settings_.skin || mover_left_box_;
-  return ex_ ? ex_->any(local) : local;  // a global decision: every rank rebuilds at the same step
+  return ex_->any(local);  // a global decision: every rank rebuilds at the same step
 }
 
 void Simulation::compute_forces(bool update, bool record) {
@@ -286,7 +287,7 @@ void Simulation::step() {
     rebuild();
     lap(timers_, Phase::kNeighbor, t);
   } else {
-    if (ex_) ex_->forward(store_, dt);
+    ex_->forward(store_, dt);
     images_.update(store_);
     lap(timers_, Phase::kHalo, t);
   }

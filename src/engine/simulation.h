@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -95,9 +96,9 @@ class Simulation {
   const StepCounters& counters() const { return c_; }
 
   // Runs this rank's part of a decomposed domain: global decisions, migration and halo go through `ex`
-  // (not owned; nullptr = the whole domain on one rank).
-  void set_exchange(DomainExchange* ex) { ex_ = ex; }
-  DomainExchange* exchange() const { return ex_; }
+  // (not owned; nullptr = the whole domain on one rank, the built-in SerialExchange).
+  void set_exchange(DomainExchange* ex) { ex_ = ex ? ex : serial_.get(); }
+  DomainExchange& exchange() const { return *ex_; }
 
   // Adds an owned particle; mass from density. Valid before setup().
   void add_particle(std::int64_t id, int species, double radius, double density, const Vec3& x,
@@ -173,7 +174,8 @@ class Simulation {
     ContactObserver fn;
   };
   std::vector<Observer> observers_;
-  ContactBuffer contacts_;  // the recorded contacts of the current step
+  ContactBuffer contacts_;                  // the recorded contacts of the current step
+  std::unique_ptr<SerialExchange> serial_;  // the one-rank exchange used unless set_exchange() gave another
   DomainExchange* ex_ = nullptr;
   double range_ = 0;  // pair cutoff + skin
   bool ready_ = false;

@@ -66,7 +66,7 @@ void Simulation::restore(const RestartState& all) {
   if (store_.size() != 0) throw std::logic_error("restore() needs an empty simulation");
   // 1. This rank's particles at their positions of the last neighbor build.
   for (std::size_t i = 0; i < all.size(); ++i) {
-    if (ex_ && !ex_->owns(all.x_build[i])) continue;
+    if (!ex_->owns(all.x_build[i])) continue;
     store_.add_owned(all.id[i], all.species[i], all.radius[i], all.mass[i], all.x_build[i], all.v[i],
                      all.w[i], all.flags[i]);
   }

@@ -1,0 +1,32 @@
+#pragma once
+// The decomposition of a command's channel: one slab per rank along x over MPI, or the serial exchange on
+// one rank, so the commands never branch on the rank count. Shared by `sid run` and `sid prepare`.
+#include <memory>
+#include <string>
+
+#include "decomposition/mpi_slab_exchange.h"
+#include "io/config.h"
+
+namespace sid {
+
+// Slabs one interaction range (pair cutoff + skin) wide per column, rebalanced as [run] says; a domain too
+// short for the rank count is a ConfigError naming the maximum.
+inline std::unique_ptr<DomainExchange> make_exchange(MPI_Comm comm, const RunConfig& cfg, const Domain& d,
+                                                     double r_max) {
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  if (ranks == 1) return std::make_unique<SerialExchange>(d);
+  // rebalance_every = 0 switches both triggers off.
+  const RebalancePolicy policy = cfg.rebalance_every > 0
+                                     ? RebalancePolicy{cfg.rebalance_every, cfg.rebalance_imbalance}
+                                     : RebalancePolicy{0, 0.0};
+  try {
+    return MpiSlabExchange::channel(comm, d, 2.0 * r_max + cfg.sim.skin,
+                                    static_cast<int>(cfg.sim.walls.size()), policy);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("cannot split the domain over ") + std::to_string(ranks) +
+                      " ranks: " + e.what());
+  }
+}
+
+}  // namespace sid
