@@ -4,6 +4,7 @@
 // rolling resistance and a frozen mover.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <random>
 #include <set>
@@ -128,4 +129,47 @@ TEST(StepperHooks, HooksChangeNoBitAndRunInOrder) {
   EXPECT_GT(tm.seconds[static_cast<int>(Phase::kObservers)], 0.0);
   EXPECT_GT(tm.total(), 0.0);
   EXPECT_NE(tm.top(3).find("%"), std::string::npos);
+}
+
+// The worked example of docs/design.md ("Where the next features plug in"), checked against a brute-force
+// count of touching partners at the observed steps.
+TEST(StepperHooks, DesignDocExampleMeanCoordination) {
+  Simulation sim = make_bed();
+  std::vector<double> z_sum;
+  sim.add_contact_observer(100, [&](const Simulation& s, const std::vector<ContactRecord>& contacts) {
+    const ParticleStore& p = s.store();
+    double local[2] = {0, 0};  // partner count, free grains
+    for (const ContactRecord& c : contacts) {
+      if (c.j < 0) continue;  // walls are not partners
+      if (static_cast<std::size_t>(c.i) < p.n_owned() && !p.frozen(c.i)) local[0] += 1;
+      if (static_cast<std::size_t>(c.j) < p.n_owned() && !p.frozen(c.j)) local[0] += 1;
+    }
+    for (std::size_t i = 0; i < p.n_owned(); ++i) local[1] += !p.frozen(i);
+    s.exchange().comm().exact_sum(std::span<double>(local, 2), 1.0);  // counts: exact on any rank count
+    z_sum.push_back(local[0] / local[1]);
+  });
+  std::vector<double> brute;
+  sim.add_after_step([&](const Simulation& s) {
+    if (s.counters().step % 100 != 0) return;
+    const ParticleStore& p = s.store();
+    const double W = s.settings().domain.length(1);
+    double partners = 0, free = 0;
+    for (std::size_t a = 0; a < p.n_owned(); ++a) {
+      if (p.frozen(a)) continue;
+      ++free;
+      for (std::size_t b = 0; b < p.n_owned(); ++b) {
+        if (a == b) continue;
+        // positions after the second half kick are those of the force pass (the kick changes v only)
+        Vec3 d = p.x[a] - p.x[b];
+        d[1] -= W * std::round(d[1] / W);
+        partners += d.norm() < p.radius[a] + p.radius[b];
+      }
+    }
+    brute.push_back(partners / free);
+  });
+  sim.setup();
+  sim.run(1000);
+  ASSERT_EQ(z_sum.size(), 10u);
+  EXPECT_EQ(z_sum, brute);
+  EXPECT_GT(z_sum.back(), 0.1);  // the bed jostles loosely: grains touch now and then
 }
