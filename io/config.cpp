@@ -44,7 +44,11 @@ class TableReader {
   std::optional<double> number(const std::string& key) {
     const toml::node* n = node(key);
     if (!n) return std::nullopt;
-    if (auto v = n->value_exact<double>()) return *v;
+    if (auto v = n->value_exact<double>()) {
+      // No key of sid takes nan or inf: they would only surface as a NaN state much later.
+      if (!std::isfinite(*v)) fail(key, "must be a finite number, got " + std::to_string(*v));
+      return *v;
+    }
     if (auto v = n->value_exact<std::int64_t>()) return static_cast<double>(*v);
     fail(key, "expected a number, got " + type_name(*n));
   }
@@ -74,9 +78,10 @@ class TableReader {
       fail(key, "expected an array of " + std::to_string(size) + " numbers");
     std::vector<double> out;
     for (const auto& e : *a) {
-      if (auto v = e.value_exact<double>())
+      if (auto v = e.value_exact<double>()) {
+        if (!std::isfinite(*v)) fail(key, "array elements must be finite numbers, got " + std::to_string(*v));
         out.push_back(*v);
-      else if (auto vi = e.value_exact<std::int64_t>())
+      } else if (auto vi = e.value_exact<std::int64_t>())
         out.push_back(static_cast<double>(*vi));
       else
         fail(key, "array elements must be numbers");

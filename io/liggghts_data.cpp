@@ -1,5 +1,6 @@
 #include "io/liggghts_data.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -77,6 +78,8 @@ DataFile read_liggghts_data(const std::string& path) {
         fail("Atoms line needs 'id type diameter density x y z' (atom_style granular)");
       if (a.type < 1 || a.type > d.atom_types) fail("atom type " + std::to_string(a.type) + " out of range");
       if (!(a.diameter > 0) || !(a.density > 0)) fail("diameter and density must be positive");
+      if (!std::isfinite(a.diameter) || !std::isfinite(a.density) || !a.x.allFinite())
+        fail("diameter, density and position must be finite numbers");
       if (index.count(a.id)) fail("duplicate atom id " + std::to_string(a.id));
       index[a.id] = d.atoms.size();
       d.atoms.push_back(a);
@@ -87,6 +90,7 @@ DataFile read_liggghts_data(const std::string& path) {
         fail("Velocities line needs 'id vx vy vz wx wy wz'");
       auto it = index.find(id);
       if (it == index.end()) fail("velocity for unknown atom id " + std::to_string(id));
+      if (!v.allFinite() || !w.allFinite()) fail("velocities must be finite numbers");
       d.atoms[it->second].v = v;
       d.atoms[it->second].w = w;
     }

@@ -145,6 +145,20 @@ void Simulation::check_lost() {
   std::vector<std::size_t> gone;
   std::string error;
   for (std::size_t i = 0; i < store_.n_owned(); ++i) {
+    // Non-finite state never heals and never leaves the box by itself: stop with the particle named.
+    if (error.empty() && !(store_.x[i].allFinite() && store_.v[i].allFinite() && store_.w[i].allFinite() &&
+                           store_.f[i].allFinite())) {
+      std::ostringstream m;
+      m.precision(9);
+      const Vec3 &x = store_.x[i], &v = store_.v[i], &f = store_.f[i];
+      m << "particle " << store_.id[i] << " has a non-finite state at step " << c_.step << ": x = (" << x[0]
+        << ", " << x[1] << ", " << x[2] << ") m, v = (" << v[0] << ", " << v[1] << ", " << v[2]
+        << ") m/s, last force = (" << f[0] << ", " << f[1] << ", " << f[2]
+        << ") N (a NaN or infinite input, coincident grains, or an overlap the contact law cannot take;"
+           " check the initial state and the time step)";
+      error = m.str();
+      continue;
+    }
     bool out = false;
     for (int a = 0; a < 3 && !out; ++a) {
       if (d.periodic[a]) continue;
@@ -171,7 +185,8 @@ void Simulation::check_lost() {
   // Every rank must stop together, also those that lost nothing.
   const bool any_error = ex_->any(!error.empty());
   if (any_error)
-    throw LostParticleError(error.empty() ? std::string("a particle left the domain on another rank")
+    throw LostParticleError(error.empty() ? std::string("a particle left the domain or became non-finite on "
+                                                        "another rank")
                                           : error);
   store_.remove_owned(gone);
 }
@@ -181,15 +196,21 @@ void Simulation::rebuild() {
   histories_saved_ = false;
   store_.clear_ghosts();
   const Domain& d = settings_.domain;
-  // Wrap owned particles into the box along periodic axes.
+  // Wrap owned particles into the box along periodic axes: one period in a step (the usual case, one
+  // addition), any number of periods for an input placed far outside.
   for (std::size_t i = 0; i < store_.n_owned(); ++i)
     for (int a = 0; a < 3; ++a) {
       if (!d.periodic[a]) continue;
       double& p = store_.x[i][a];
+      const double L = d.length(a);
       if (p < d.lo[a])
-        p += d.length(a);
+        p += L;
       else if (p >= d.hi[a])
-        p -= d.length(a);
+        p -= L;
+      if ((p < d.lo[a] || p >= d.hi[a]) && std::isfinite(p)) {
+        p -= L * std::floor((p - d.lo[a]) / L);
+        if (p >= d.hi[a]) p = d.lo[a];  // (p - lo) / L rounded up to a whole number: p sits on the seam
+      }
     }
   // Particles that crossed a slab face go to their new owner with every history that involves them.
   ex_->maybe_rebalance(store_, c_.step);
@@ -262,7 +283,7 @@ void Simulation::step() {
   const bool count_movers = settings_.movers_trigger_rebuild;
   const Domain& d = settings_.domain;
   double drift2 = 0;
-  bool mover_out = false;
+  bool mover_out = false, non_finite = false;
   for (std::size_t i = 0; i < n; ++i) {
     const double dtfm = dtf / store_.mass[i];
     store_.v[i] += dtfm * store_.f[i];
@@ -273,6 +294,7 @@ void Simulation::step() {
     const double d2 = (store_.x[i] - store_.x_at_build[i]).squaredNorm();
     const bool mover = store_.mover(i);
     if ((count_movers || !mover) && d2 > drift2) drift2 = d2;
+    non_finite |= std::isnan(d2);  // NaN compares false: a rebuild is forced so that check_lost reports it
     // Movers skip the skin criterion, so they are checked against the box instead (the top is open). In
     // LIGGGHTS' schedule they count in it and leave at the next regular rebuild, as in LIGGGHTS.
     if (mover && !count_movers)
@@ -281,7 +303,7 @@ void Simulation::step() {
           mover_out = true;
   }
   max_drift2_ = drift2;
-  mover_left_box_ = mover_out;
+  mover_left_box_ = mover_out || non_finite;
   lap(timers_, Phase::kKickDrift, t);
   if (needs_rebuild()) {
     rebuild();

@@ -163,8 +163,9 @@ class Simulation {
   NeighborList nl_;
   MoverContacts movers_;
   WallCandidates wall_cand_;
-  double max_drift2_ = 0;        // largest squared displacement since the last build, from the drift loop
-  bool mover_left_box_ = false;  // a kinematic mover crossed a bounded face during the last drift
+  double max_drift2_ = 0;  // largest squared displacement since the last build, from the drift loop
+  bool mover_left_box_ =
+      false;  // a kinematic mover crossed a bounded face, or a state became NaN, in the last drift
   StepCounters c_;
   PhaseTimers timers_;
   std::vector<std::function<void(Simulation&)>> before_force_;
