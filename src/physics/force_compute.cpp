@@ -97,14 +97,16 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     }
     const bool touch = canonical_contact(s, i, j, d, mt, dt, update, *h, out);
     if (touch) {
-      st.stale_springs += stale;
+      // Counted once over all copies of a contact: by the copy whose lower-id grain is owned here.
+      const std::size_t owned_lo = i < s.n_owned();
+      st.stale_springs += stale & owned_lo;
       if (sl == NeighborList::kNoSlot) nl.slot[k] = sl = nl.new_slot(fresh);
       nl.touched_pass[sl] = pass;
       s.f[i] += out.force_i;
       s.f[j] -= out.force_i;
       s.t[i] += out.torque_i;
       s.t[j] += out.torque_j;
-      ++st.contacts;
+      st.contacts += owned_lo;
       if constexpr (Sink::kRecords)
         sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
                   branch_of(s, i, j, d), out.normal_force, out.overlap});

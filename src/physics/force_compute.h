@@ -36,9 +36,11 @@ struct ContactBuffer {
 };
 
 struct ForcePassStats {
-  std::size_t contacts = 0;  // touching pairs and wall contacts seen (ghost-side duplicates included)
+  // Touching pairs, mover and wall contacts, each counted once over all ranks and periodic copies (pairs by
+  // the copy whose lower-id grain is owned, mover and wall contacts by their owned free grain).
+  std::size_t contacts = 0;
   // Pair and mover contacts that re-formed while springs of an earlier touch were still stored: resumed in
-  // HistoryMode::kLiggghts, reset in kContact (same duplicates as `contacts`).
+  // HistoryMode::kLiggghts, reset in kContact (counted like `contacts`).
   std::size_t stale_springs = 0;
 };
 

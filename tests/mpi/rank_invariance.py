@@ -7,6 +7,7 @@ badly unbalanced and the load balancer moves the faces at the first rebuild (par
 slabs at once).
 usage: rank_invariance.py SID BED WORKDIR NP [CASE]   (NP = 1 makes the reference)"""
 import filecmp
+import json
 import os
 import subprocess
 import sys
@@ -37,4 +38,8 @@ if NP == 1:
 ref = os.path.join(WORK, "np1", "final.dump")
 same = filecmp.cmp(ref, os.path.join(out, "final.dump"), shallow=False)
 print(f"np={NP}: final state {'identical bit for bit' if same else 'DIFFERS'} to np=1")
-sys.exit(0 if same else 1)
+# Each contact is counted once, by the rank owning its lower-id grain (or its free grain, with a mover).
+counts = [json.load(open(os.path.join(WORK, d, "summary.json")))["contacts"] for d in ("np1", f"np{NP}")]
+thermo = [open(os.path.join(WORK, d, "thermo.csv")).read().splitlines()[-1].split(",")[5] for d in ("np1", f"np{NP}")]
+print(f"np={NP}: contacts {counts[1]} (np=1: {counts[0]}), last thermo row {thermo[1]} (np=1: {thermo[0]})")
+sys.exit(0 if same and counts[0] == counts[1] and thermo[0] == thermo[1] else 1)
