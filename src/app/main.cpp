@@ -59,9 +59,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    rc = app.exit(e);
+    rc = app.exit(e);  // prints the message; 0 for --help and --version
     MPI_Finalize();
-    return rc;
+    return rc == 0 ? 0 : 2;  // a bad command line is bad input, like a bad config (README exit codes)
   }
   if (*schema) {
     std::cout << sid::schema_text();

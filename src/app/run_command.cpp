@@ -154,6 +154,11 @@ int run_command(const RunOptions& opt) {
       } catch (const std::invalid_argument& e) {
         throw ConfigError(restart_file + ": " + e.what());
       }
+      if (resuming && cfg.steps <= sim.counters().step)
+        throw ConfigError("the run in " + out.string() + " is already at step " +
+                          std::to_string(sim.counters().step) + " (its checkpoint); --steps " +
+                          std::to_string(cfg.steps) + " would do nothing: give the new total, larger than " +
+                          std::to_string(sim.counters().step));
     } else if (!cfg.initial.empty()) {
       sim.store().reserve(data.atoms.size());
       for (const auto& a : data.atoms)
@@ -174,13 +179,22 @@ int run_command(const RunOptions& opt) {
       s.remove_owned(foreign);
     }
     // [[set]] acts on a fresh start (a resumed run already carries its effect).
-    for (const SetOp& op : resuming ? std::vector<SetOp>{} : cfg.sets)
+    int set_number = 0;
+    for (const SetOp& op : resuming ? std::vector<SetOp>{} : cfg.sets) {
+      ++set_number;
+      std::int64_t hits = 0;
+      for (std::size_t i = 0; i < s.n_owned(); ++i) hits += selected(op, s.id[i], s.x[i]);
+      // A selection that matches nothing is almost always a unit or region mistake: say so.
+      if (cm.sum_all(hits) == 0 && root)
+        std::cerr << "sid: warning: " << cfg.path << ": [[set]] number " << set_number
+                  << " selects no particle (check its ids or region, in metres)\n";
       for (std::size_t i = 0; i < s.n_owned(); ++i) {
         if (!selected(op, s.id[i], s.x[i])) continue;
         if (op.velocity) s.v[i] = *op.velocity;
         if (op.omega) s.w[i] = *op.omega;
         if (op.frozen) s.flags[i] = *op.frozen ? (s.flags[i] | kFrozen) : (s.flags[i] & ~kFrozen);
       }
+    }
     if (!opt.export_liggghts.empty()) {
       if (ranks > 1) throw ConfigError("sid export-liggghts runs on one rank");
       export_liggghts(opt.export_liggghts, cfg, sim);

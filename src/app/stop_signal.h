@@ -1,6 +1,6 @@
 #pragma once
-// SIGTERM / SIGUSR1 (Slurm's --signal) as a collective stop request for the step loops of `sid run` and
-// `sid prepare`: the handler only sets a flag; the ranks agree on it at a step boundary.
+// SIGTERM / SIGUSR1 (Slurm's --signal) / SIGINT (Ctrl-C) as a collective stop request for the step loops of
+// `sid run` and `sid prepare`: the handler only sets a flag; the ranks agree on it at a step boundary.
 #include <csignal>
 #include <cstdint>
 
@@ -18,6 +18,7 @@ inline void catch_stop_signals(bool on) {
   g_stop_signal = 0;
   std::signal(SIGTERM, on ? on_stop_signal : SIG_DFL);
   std::signal(SIGUSR1, on ? on_stop_signal : SIG_DFL);
+  std::signal(SIGINT, on ? on_stop_signal : SIG_DFL);  // Ctrl-C checkpoints too
 }
 
 // Every rank gets the same answer. Polled every kStopPollSteps steps, so the collective stays off most steps.

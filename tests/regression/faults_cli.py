@@ -1,0 +1,77 @@
+#!/usr/bin/python3
+"""Command-line faults (issue 14, item 6 in part): every one must say what is wrong with the documented exit code.
+  - an unknown option or a missing argument: exit 2 (not CLI11's 104-109);
+  - `sid run --resume DIR --steps N` with N not above the checkpoint's step: exit 2, the run left untouched;
+  - a [[set]] that selects nothing: a warning naming it;
+  - Ctrl-C (SIGINT) checkpoints like SIGTERM: exit 75, and --resume then ends bit for bit as a straight run.
+usage: faults_cli.py SID WORKDIR"""
+import filecmp
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from sidtest import ENV, base_config, impact_sets  # noqa: E402
+
+SID, WORK = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+BED = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "bed_526.data")
+shutil.rmtree(WORK, ignore_errors=True)
+os.makedirs(WORK)
+os.chdir(WORK)
+ok = True
+
+
+def sid(*args, **kw):
+    return subprocess.run([SID, *args], env=ENV, capture_output=True, text=True, **kw)
+
+
+def check(name, good, detail=""):
+    global ok
+    print(f"{'ok' if good else 'FAIL'}: {name} {detail}")
+    ok &= good
+
+
+p = sid("run", "--no-such-option")
+check("unknown option", p.returncode == 2, f"-> exit {p.returncode}")
+p = sid("prepare")
+check("missing argument", p.returncode == 2, f"-> exit {p.returncode}")
+p = sid("--help")
+check("--help", p.returncode == 0, f"-> exit {p.returncode}")
+
+open("short.toml", "w").write(base_config(BED, 200))
+p = sid("run", "short.toml", "-q")
+check("a short run", p.returncode == 0, p.stderr[-200:])
+before = open("short/final.dump").read()
+p = sid("run", "--resume", "short", "--steps", "150", "-q")
+check("--resume --steps below the checkpoint", p.returncode == 2 and "already at step 200" in p.stderr,
+      f"-> exit {p.returncode}: {p.stderr.strip()[:160]}")
+check("... leaves the run untouched", open("short/final.dump").read() == before)
+
+open("noset.toml", "w").write(base_config(BED, 5) + "[[set]]\nregion = [5, 6, 5, 6, 5, 6]\nvelocity = [1, 0, 0]\n")
+p = sid("run", "noset.toml", "-q")
+check("[[set]] selecting nothing warns", p.returncode == 0 and "[[set]] number 1 selects no particle" in p.stderr,
+      p.stderr.strip()[:160])
+
+# SIGINT: a run long enough to be interrupted, then resumed to the end, equals the straight run.
+N = 3000
+open("straight.toml", "w").write(base_config(BED, N) + impact_sets((1.0, 0, 0)))
+open("ctrlc.toml", "w").write(base_config(BED, N, run="progress_seconds = 0.1\n") + impact_sets((1.0, 0, 0)))
+sid("run", "straight.toml", "-q", check=True)
+proc = subprocess.Popen([SID, "run", "ctrlc.toml"], env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                        text=True)
+for line in proc.stdout:  # wait for the stepping to start
+    if line.startswith("step "):
+        break
+proc.send_signal(signal.SIGINT)
+out, err = proc.communicate(timeout=120)
+check("SIGINT -> checkpoint and exit 75", proc.returncode == 75 and "stop signal" in err,
+      f"-> exit {proc.returncode}: {err.strip()[:160]}")
+if proc.returncode == 75:
+    p = sid("run", "--resume", "ctrlc", "-q")
+    same = p.returncode == 0 and filecmp.cmp("straight/final.dump", "ctrlc/final.dump", shallow=False)
+    check("... resumed after SIGINT: bit for bit the straight run", same)
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
