@@ -19,7 +19,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from sidtest import ENV  # noqa: E402
+from sidtest import ENV, LIGGGHTS_MODEL, liggghts_channel_preamble  # noqa: E402
 
 SID, WORK = sys.argv[1], os.path.abspath(sys.argv[2])
 STEPS = int(os.environ.get("RANDOM_BED_STEPS", "10000"))
@@ -138,19 +138,9 @@ write_data(bed, pile_end[:, 0].astype(int), pile_end[:, 1].astype(int), pile_end
 print(f"bed: {n} grains, top at z = {(x[:, 2] + pile_end[:, 14]).max() * 1e3:.1f} mm")
 
 # 2. LIGGGHTS and sid side by side.
-MODEL = "model hertz tangential history cohesion sjkr rolling_friction epsd"
+MODEL = LIGGGHTS_MODEL
 pair2 = lambda val: f"peratomtypepair 2 {val} {val} {val} {val}"  # noqa: E731
-DECK = f"""units si
-atom_style granular
-atom_modify map array
-boundary f p fm
-newton off
-communicate single vel yes
-soft_particles yes
-read_data {bed}
-neighbor {SKIN!r} bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype {SPECIES[0][0]!r} {SPECIES[1][0]!r}
+DECK = liggghts_channel_preamble(bed, SKIN) + f"""fix m1 all property/global youngsModulus peratomtype {SPECIES[0][0]!r} {SPECIES[1][0]!r}
 fix m2 all property/global poissonsRatio peratomtype {SPECIES[0][1]!r} {SPECIES[1][1]!r}
 fix m3 all property/global coefficientRestitution {pair2(E)}
 fix m4 all property/global coefficientFriction {pair2(MU)}

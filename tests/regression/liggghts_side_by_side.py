@@ -15,7 +15,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from sidtest import ENV, base_config, impact_sets, max_relative_force_difference, read_dump  # noqa: E402
+from sidtest import (ENV, LIGGGHTS_MODEL, base_config, impact_sets, liggghts_channel_preamble,  # noqa: E402
+                     max_relative_force_difference, read_dump)
 
 SID, BED, WORK = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
 R = 1.25e-3
@@ -23,18 +24,8 @@ STEPS = int(os.environ.get("SIDE_STEPS", "1000"))
 FMT = " ".join(["%d", "%d"] + ["%.17g"] * 13)
 COLS = "id type x y z vx vy vz fx fy fz omegax omegay omegaz radius"
 
-MODEL = "model hertz tangential history cohesion sjkr rolling_friction epsd"
-DECK = f"""units si
-atom_style granular
-atom_modify map array
-boundary f p fm
-newton off
-communicate single vel yes
-soft_particles yes
-read_data {BED}
-variable L equal xhi
-neighbor 0.000625 bin
-neigh_modify delay 0
+MODEL = LIGGGHTS_MODEL
+DECK = liggghts_channel_preamble(BED, 0.000625) + f"""variable L equal xhi
 fix m1 all property/global youngsModulus peratomtype 5.0e6
 fix m2 all property/global poissonsRatio peratomtype 0.2
 fix m3 all property/global coefficientRestitution peratomtypepair 1 0.55

@@ -51,3 +51,22 @@ def max_relative_force_difference(a, b):
     F, G = a[:, 8:11], b[:, 8:11]
     scale = np.maximum(np.linalg.norm(F, axis=1), 1e-3 * np.abs(F).max())
     return (np.linalg.norm(F - G, axis=1) / scale).max()
+
+
+LIGGGHTS_MODEL = "model hertz tangential history cohesion sjkr rolling_friction epsd"
+
+
+def liggghts_channel_preamble(data_file, skin):
+    """The start of a LIGGGHTS 3.8.0 deck for a channel bed as sid runs it: SI units, granular atoms, fixed x,
+    periodic y, open top (fm), newton off, the bed read from `data_file`, bin neighbor lists with `skin`."""
+    return f"""units si
+atom_style granular
+atom_modify map array
+boundary f p fm
+newton off
+communicate single vel yes
+soft_particles yes
+read_data {data_file}
+neighbor {skin!r} bin
+neigh_modify delay 0
+"""
