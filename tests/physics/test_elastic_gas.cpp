@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <random>
 
-#include "sensors/diagnostics.h"
 #include "engine/generators.h"
+#include "sensors/diagnostics.h"
 #include "support/base_case.h"
 
 using namespace sid;

@@ -142,8 +142,9 @@ TEST(Rolling, FlatStopWithRollingDampingRegression) {
 
 // The onset behind the eta_r = 2 stop, step by step: w_y after steps 1-5 of the flat roll (mu_r 0.8, eta_r
 // 2). Not in PHYSICS.md: liggghts 3.8.0 run of tests/data/liggghts/rolling_onset/in.roll_onset (run.sh; its
-// out.txt and log.lammps are committed beside it, print format %.15g). The spring stays under the cap (dashpot on) for 4 steps in LIGGGHTS: its setup force pass does not
-// keep the rolling-spring increment it computes.
+// out.txt and log.lammps are committed beside it, print format %.15g). The spring stays under the cap
+// (dashpot on) for 4 steps in LIGGGHTS: its setup force pass does not keep the rolling-spring increment it
+// computes.
 TEST(Rolling, FlatRollOnsetMatchesLiggghtsStepByStep) {
   const double w_lig[5] = {38.8950157466333, 37.8079707623946, 36.7529525350193, 35.7290294187864,
                            35.2281480835052};

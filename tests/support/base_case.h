@@ -2,8 +2,8 @@
 // The paper's base material (PHYSICS.md section 0) and small scene builders for tests.
 #include <cmath>
 
-#include "engine/simulation.h"
 #include "core/material_table.h"
+#include "engine/simulation.h"
 
 namespace sid::test {
 

@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "sensors/diagnostics.h"
-#include "engine/simulation.h"
 #include "core/material_table.h"
+#include "engine/simulation.h"
+#include "sensors/diagnostics.h"
 
 // Own namespace: tests/support/probe_v6_v10.h defines similar helpers in sid::test.
 namespace sid::test::collision {

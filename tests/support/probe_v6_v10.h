@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "engine/simulation.h"
 #include "core/material_table.h"
+#include "engine/simulation.h"
 
 namespace sid::test {
 
