@@ -183,17 +183,17 @@ int run_command(const RunOptions& opt) {
     for (const SetOp& op : resuming ? std::vector<SetOp>{} : cfg.sets) {
       ++set_number;
       std::int64_t hits = 0;
-      for (std::size_t i = 0; i < s.n_owned(); ++i) hits += selected(op, s.id[i], s.x[i]);
-      // A selection that matches nothing is almost always a unit or region mistake: say so.
-      if (cm.sum_all(hits) == 0 && root)
-        std::cerr << "sid: warning: " << cfg.path << ": [[set]] number " << set_number
-                  << " selects no particle (check its ids or region, in metres)\n";
       for (std::size_t i = 0; i < s.n_owned(); ++i) {
         if (!selected(op, s.id[i], s.x[i])) continue;
+        ++hits;
         if (op.velocity) s.v[i] = *op.velocity;
         if (op.omega) s.w[i] = *op.omega;
         if (op.frozen) s.flags[i] = *op.frozen ? (s.flags[i] | kFrozen) : (s.flags[i] & ~kFrozen);
       }
+      // A selection that matches nothing is almost always a unit or region mistake: say so.
+      if (cm.sum_all(hits) == 0 && root)
+        std::cerr << "sid: warning: " << cfg.path << ": [[set]] number " << set_number
+                  << " selects no particle (check its ids or region, in metres)\n";
     }
     if (!opt.export_liggghts.empty()) {
       if (ranks > 1) throw ConfigError("sid export-liggghts runs on one rank");

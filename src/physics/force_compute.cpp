@@ -9,6 +9,16 @@ namespace sid {
 
 namespace {
 
+// x_j placed at its periodic image relative to i (the same arithmetic for every copy of the contact).
+SID_HOT_INLINE Vec3 partner_position(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d) {
+  Vec3 xj = s.x[j];
+  for (int a = 0; a < 3; ++a) {
+    const int code = s.img[j][a] - s.img[i][a];
+    if (code != 0) xj[a] += code * d.length(a);
+  }
+  return xj;
+}
+
 // Canonical contact of particles i (lower id) and j: j is placed at its image relative to i, so every
 // copy of this contact (periodic duplicate, other rank) computes the same bits.
 SID_HOT_INLINE bool canonical_contact(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d,
@@ -20,23 +30,14 @@ SID_HOT_INLINE bool canonical_contact(const ParticleStore& s, std::size_t i, std
     return pair_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], s.frozen(i), s.x[j], s.v[j],
                               s.w[j], s.radius[j], s.mass[j], s.frozen(j), pc, torsion, dt, h, out, update);
   }
-  Vec3 xj = s.x[j];
-  for (int a = 0; a < 3; ++a) {
-    const int code = s.img[j][a] - s.img[i][a];
-    if (code != 0) xj[a] += code * d.length(a);
-  }
+  const Vec3 xj = partner_position(s, i, j, d);
   return pair_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], s.frozen(i), xj, s.v[j], s.w[j],
                             s.radius[j], s.mass[j], s.frozen(j), pc, torsion, dt, h, out, update);
 }
 
 // x_i - x_j at the image of j relative to i (the contact's branch vector, for observers).
 Vec3 branch_of(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d) {
-  Vec3 xj = s.x[j];
-  for (int a = 0; a < 3; ++a) {
-    const int code = s.img[j][a] - s.img[i][a];
-    if (code != 0) xj[a] += code * d.length(a);
-  }
-  return s.x[i] - xj;
+  return s.x[i] - partner_position(s, i, j, d);
 }
 
 }  // namespace
