@@ -41,9 +41,10 @@ add_library(sid_engine STATIC
   src/engine/simulation_restart.cpp
   src/engine/generators.cpp
   src/engine/time_step.cpp
+  src/engine/runner.cpp
 )
 target_include_directories(sid_engine PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
-target_link_libraries(sid_engine PUBLIC Eigen3::Eigen sid_theory)
+target_link_libraries(sid_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json sid_theory)
 
 # Measurements of a bed on one rank (energies, overlaps, packing slices, contact stress).
 add_library(sid_sensors STATIC
@@ -57,8 +58,10 @@ target_link_libraries(sid_sensors PUBLIC sid_engine)
 add_library(sid_channel STATIC
   src/channel/channel_fill.cpp
   src/channel/prepare_spec.cpp
+  src/channel/prepare_plan.cpp
+  src/channel/settle_stages.cpp
 )
-target_link_libraries(sid_channel PUBLIC sid_engine)
+target_link_libraries(sid_channel PUBLIC sid_engine sid_sensors)
 
 # Slab geometry and load balancing along x: pure functions, METIS, no MPI.
 find_library(METIS_LIB metis REQUIRED)
@@ -115,10 +118,23 @@ add_library(sid_parallel STATIC
 target_include_directories(sid_parallel PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(sid_parallel PUBLIC sid_decomposition sid_io sid_engine MPI::MPI_CXX ${HDF5_C_LIBRARIES})
 
+# What commands compose: start states, initial conditions, output files and schedules, exit codes.
+add_library(sid_driver STATIC
+  src/driver/start_state.cpp
+  src/driver/initial_conditions.cpp
+  src/driver/run_outputs.cpp
+  src/driver/prepare_start.cpp
+  src/driver/prepare_outputs.cpp
+)
+target_include_directories(sid_driver PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(sid_driver PUBLIC sid_parallel sid_io sid_channel sid_sensors sid_engine sid_theory
+                                        MPI::MPI_CXX)
+
 add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp
                src/app/prepare_command.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(sid PRIVATE sid_parallel sid_io sid_channel sid_sensors sid_engine sid_theory MPI::MPI_CXX)
+target_link_libraries(sid PRIVATE sid_driver sid_parallel sid_io sid_channel sid_sensors sid_engine sid_theory
+                              MPI::MPI_CXX)
 
 # Voronoi packing (docs/voronoi.md): Voro++ radical cells in their own library, so the engine never needs
 # voro++; the slab-parallel driver (MPI) beside it; `sid packing` in the executable.
@@ -131,6 +147,7 @@ add_library(sid_voronoi_parallel STATIC decomposition/voronoi_parallel.cpp)
 target_link_libraries(sid_voronoi_parallel PUBLIC sid_analysis sid_engine MPI::MPI_CXX)
 target_sources(sid PRIVATE src/app/packing_command.cpp)
 target_link_libraries(sid PRIVATE sid_voronoi_parallel)
+target_link_libraries(sid_driver PUBLIC sid_voronoi_parallel)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -66,19 +66,19 @@ int main(int argc, char** argv) {
   if (*schema) {
     std::cout << sid::schema_text();
   } else if (*prepare) {
-    rc = sid::prepare_command(pp);
+    rc = sid::prepare_command(pp, MPI_COMM_WORLD);
   } else if (*packing) {
     rc = sid::packing_command(pko);
   } else if (*predict) {
     rc = sid::predict_command(po);
   } else if (*exp) {
-    rc = sid::run_command(eo);
+    rc = sid::run_command(eo, MPI_COMM_WORLD);
   } else if (*run) {
     if (ro.config.empty() == ro.resume.empty()) {
       std::cerr << "sid run: give either a configuration file or --resume DIR\n";
       rc = 2;
     } else {
-      rc = sid::run_command(ro);
+      rc = sid::run_command(ro, MPI_COMM_WORLD);
     }
   }
   MPI_Finalize();

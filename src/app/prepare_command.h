@@ -1,4 +1,6 @@
 #pragma once
+#include <mpi.h>
+
 #include <string>
 
 namespace sid {
@@ -15,6 +17,6 @@ constexpr int kPrepareCheckpointed = 75;
 
 // `sid prepare`: fill, settle, shave and measure a channel (or resettle an existing bed with a new material).
 // Returns the process exit code.
-int prepare_command(const PrepareOptions& opt);
+int prepare_command(const PrepareOptions& opt, MPI_Comm comm);
 
 }  // namespace sid

@@ -1,4 +1,6 @@
 #pragma once
+#include <mpi.h>
+
 #include <string>
 
 namespace sid {
@@ -16,6 +18,6 @@ struct RunOptions {
 constexpr int kExitCheckpointed = 75;
 
 // `sid run`: returns the process exit code. Errors in the config are reported, not thrown.
-int run_command(const RunOptions& opt);
+int run_command(const RunOptions& opt, MPI_Comm comm);
 
 }  // namespace sid

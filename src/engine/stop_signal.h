@@ -21,6 +21,22 @@ inline void catch_stop_signals(bool on) {
   std::signal(SIGINT, on ? on_stop_signal : SIG_DFL);  // Ctrl-C checkpoints too
 }
 
+// Catches stop signals while alive (a command's stepping and its setup); release() gives them back early.
+class StopSignalScope {
+ public:
+  StopSignalScope() { catch_stop_signals(true); }
+  ~StopSignalScope() { release(); }
+  StopSignalScope(const StopSignalScope&) = delete;
+  StopSignalScope& operator=(const StopSignalScope&) = delete;
+  void release() {
+    if (held_) catch_stop_signals(false);
+    held_ = false;
+  }
+
+ private:
+  bool held_ = true;
+};
+
 // Every rank gets the same answer. Polled every kStopPollSteps steps, so the collective stays off most steps.
 constexpr std::uint64_t kStopPollSteps = 16;
 inline bool stop_requested(Communicator& comm, std::uint64_t step) {

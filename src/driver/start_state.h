@@ -1,0 +1,44 @@
+#pragma once
+// Where a command's particles come from, read before its Simulation exists (their box and radii size the
+// decomposition): a checkpoint (a resumed run's newest readable one, or a prepared bed.h5), a LIGGGHTS data
+// file or dump, or nothing (a [generate] table places them).
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+#include "decomposition/domain_exchange.h"
+#include "engine/restart_state.h"
+#include "engine/simulation.h"
+#include "io/checkpoint.h"
+#include "io/config.h"
+#include "io/liggghts_data.h"
+
+namespace sid {
+
+struct StartState {
+  std::string checkpoint;  // the checkpoint file the state comes from ("" when none)
+  RestartState restart;
+  CheckpointMeta meta;
+  bool has_data = false;  // particles from a data file or dump
+  DataFile data;
+  double r_min = 0, r_max = 0;  // over the bed's grains (0 when nothing is read yet)
+};
+
+// A bed file by its kind: a checkpoint (.h5), a LIGGGHTS dump or a data file (dumps take the density of the
+// k-th [[species]] for type k). Bad or mismatching files are ConfigErrors naming the file.
+StartState read_bed_file(const std::string& path, const std::vector<Species>& species, MPI_Comm comm);
+
+// A checkpoint file as a start state (a ConfigError when unreadable or its species are not all defined).
+StartState read_checkpoint_start(const std::string& path, const std::vector<Species>& species, MPI_Comm comm);
+
+// `sid run`'s start: the newest readable checkpoint of `resume_dir` (damaged ones are reported and skipped)
+// when resuming, else [run] initial. The box of the bed applies where [domain] does not give one; a bed
+// that starts a new run restarts its clock (its contact histories stay).
+StartState read_run_start(RunConfig& cfg, const std::string& resume_dir, MPI_Comm comm);
+
+// Puts the start state into `sim`, keeping this rank's slab: restores the checkpoint, adds the data file's
+// particles, or runs the [generate] table (a ConfigError when it cannot place them all).
+void place_run_start(Simulation& sim, const DomainExchange& ex, const StartState& st, const RunConfig& cfg);
+
+}  // namespace sid
