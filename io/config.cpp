@@ -190,28 +190,15 @@ std::array<double, 6> region_of(TableReader& r, const std::string& key, const st
 
 }  // namespace
 
-RunConfig load_config(const std::string& path) {
-  RunConfig c;
-  c.path = path;
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream o;
-    o << path << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
-    throw ConfigError(o.str());
-  } catch (const std::exception& e) {
-    throw ConfigError(path + ": cannot read: " + e.what());
-  }
-  const std::set<std::string> known = {"domain",   "species", "interaction", "run",
-                                       "generate", "set",     "prepare"};
-  for (const auto& [k, v] : root)
-    if (!known.count(std::string(k.str())))
-      throw ConfigError(where(path, k.source()) + ": " + std::string(k.str()) +
-                        ": unknown table or key at top level (tables: domain, species, interaction, run, "
-                        "generate, set, prepare)");
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+namespace {
 
+int species_index(const RunConfig& c, TableReader& r, const std::string& key, const std::string& name) {
+  for (std::size_t k = 0; k < c.species.size(); ++k)
+    if (c.species[k].name == name) return static_cast<int>(k);
+  r.fail(key, "no [[species]] named '" + name + "'");
+}
+
+void read_species(const toml::table& root, const std::string& path, RunConfig& c) {
   // [[species]]
   for (const toml::table* t : table_array(root, "species", path)) {
     TableReader r(*t, "species", path);
@@ -235,12 +222,9 @@ RunConfig load_config(const std::string& path) {
   if (c.species.size() > 3)
     throw ConfigError(path + ": at most 3 [[species]] are supported (got " +
                       std::to_string(c.species.size()) + ")");
-  auto species_index = [&](TableReader& r, const std::string& key, const std::string& name) {
-    for (std::size_t k = 0; k < c.species.size(); ++k)
-      if (c.species[k].name == name) return static_cast<int>(k);
-    r.fail(key, "no [[species]] named '" + name + "'");
-  };
+}
 
+void read_interaction(const toml::table& root, const std::string& path, RunConfig& c) {
   // [interaction]
   if (const toml::table* t = sub_table(root, "interaction", path)) {
     TableReader r(*t, "interaction", path);
@@ -266,7 +250,9 @@ RunConfig load_config(const std::string& path) {
     }
     r.finish();
   }
+}
 
+void read_domain(const toml::table& root, const std::string& path, RunConfig& c) {
   // [domain]
   Domain& d = c.sim.domain;
   if (const toml::table* t = sub_table(root, "domain", path)) {
@@ -301,7 +287,7 @@ RunConfig load_config(const std::string& path) {
     }
     if (auto ws = r.string("wall_species")) {
       c.wall_species = *ws;
-      c.sim.wall_species = species_index(r, "wall_species", *ws);
+      c.sim.wall_species = species_index(c, r, "wall_species", *ws);
     }
     if (const toml::node* g = t->get("gravity"); g && (g->is_integer() || g->is_floating_point())) {
       const double gz = r.number("gravity").value();
@@ -311,7 +297,10 @@ RunConfig load_config(const std::string& path) {
     }
     r.finish();
   }
+}
 
+void read_run(const toml::table& root, const std::string& path, const std::filesystem::path& base,
+              RunConfig& c) {
   // [run]
   const toml::table* run = sub_table(root, "run", path);
   const bool preparing = root.contains("prepare");
@@ -391,7 +380,10 @@ RunConfig load_config(const std::string& path) {
     c.progress_seconds = r.positive("progress_seconds", c.progress_seconds);
     r.finish();
   }
+}
 
+void read_generate(const toml::table& root, const std::string& path, RunConfig& c) {
+  const Domain& d = c.sim.domain;
   // [generate]
   if (const toml::table* t = sub_table(root, "generate", path)) {
     TableReader r(*t, "generate", path);
@@ -399,7 +391,7 @@ RunConfig load_config(const std::string& path) {
     g.pattern = r.string("pattern").value_or("random");
     if (g.pattern != "random" && g.pattern != "cubic" && g.pattern != "chain")
       r.fail("pattern", "must be random, cubic or chain");
-    if (auto s = r.string("species")) g.species = species_index(r, "species", *s);
+    if (auto s = r.string("species")) g.species = species_index(c, r, "species", *s);
     auto count = r.integer("count");
     if (count && *count < 0) r.fail("count", "must be >= 0");
     if (!count && g.pattern != "cubic")
@@ -416,6 +408,11 @@ RunConfig load_config(const std::string& path) {
     r.finish();
     c.generate = g;
   }
+}
+
+void read_prepare(const toml::table& root, const std::string& path, const std::filesystem::path& base,
+                  RunConfig& c) {
+  Domain& d = c.sim.domain;
   // [prepare]
   if (const toml::table* t = sub_table(root, "prepare", path)) {
     TableReader r(*t, "prepare", path);
@@ -494,6 +491,10 @@ RunConfig load_config(const std::string& path) {
                         "[prepare] from = \"bed\" to resettle an existing one)");
     c.prepare = p;
   }
+}
+
+// Exactly one source of particles, and a box for a generator.
+void check_particle_source(const std::string& path, const RunConfig& c) {
   if (c.generate && !c.initial.empty())
     throw ConfigError(path + ": give either [run] initial or [generate], not both");
   if (!c.generate && c.initial.empty() && !c.prepare)
@@ -506,7 +507,9 @@ RunConfig load_config(const std::string& path) {
                                       : a == 1 ? "width"
                                                : "height") +
                           ": missing value (required with [generate])");
+}
 
+void read_sets(const toml::table& root, const std::string& path, RunConfig& c) {
   // [[set]]
   for (const toml::table* t : table_array(root, "set", path)) {
     TableReader r(*t, "set", path);
@@ -519,6 +522,40 @@ RunConfig load_config(const std::string& path) {
     r.finish();
     c.sets.push_back(op);
   }
+}
+
+}  // namespace
+
+RunConfig load_config(const std::string& path) {
+  RunConfig c;
+  c.path = path;
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream o;
+    o << path << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
+    throw ConfigError(o.str());
+  } catch (const std::exception& e) {
+    throw ConfigError(path + ": cannot read: " + e.what());
+  }
+  const std::set<std::string> known = {"domain",   "species", "interaction", "run",
+                                       "generate", "set",     "prepare"};
+  for (const auto& [k, v] : root)
+    if (!known.count(std::string(k.str())))
+      throw ConfigError(where(path, k.source()) + ": " + std::string(k.str()) +
+                        ": unknown table or key at top level (tables: domain, species, interaction, run, "
+                        "generate, set, prepare)");
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+
+  read_species(root, path, c);
+  read_interaction(root, path, c);
+  read_domain(root, path, c);
+  read_run(root, path, base, c);
+  read_generate(root, path, c);
+  read_prepare(root, path, base, c);
+  check_particle_source(path, c);
+  read_sets(root, path, c);
   return c;
 }
 
