@@ -60,6 +60,7 @@ add_library(sid_channel STATIC
   src/channel/prepare_spec.cpp
   src/channel/prepare_plan.cpp
   src/channel/settle_stages.cpp
+  src/channel/impact_stage.cpp
 )
 target_link_libraries(sid_channel PUBLIC sid_engine sid_sensors)
 

@@ -304,13 +304,14 @@ void read_run(const toml::table& root, const std::string& path, const std::files
   // [run]
   const toml::table* run = sub_table(root, "run", path);
   const bool preparing = root.contains("prepare");
+  const bool impact = root.contains("impact");  // ends by the physics: [run] steps is only a limit
   const toml::table empty_run;
   if (!run && !preparing) throw ConfigError(path + ": missing [run] table (at least [run] steps = N)");
   if (!run) run = &empty_run;
   {
     TableReader r(*run, "run", path);
     auto steps = r.integer("steps");
-    if (!steps && !preparing)
+    if (!steps && !preparing && !impact)
       throw ConfigError(where(path, run->source()) + ": [run] steps: missing value (required)");
     if (!steps) steps = 0;
     if (*steps < 0) r.fail("steps", "must be >= 0");
@@ -493,6 +494,31 @@ void read_prepare(const toml::table& root, const std::string& path, const std::f
   }
 }
 
+void read_impact(const toml::table& root, const std::string& path, RunConfig& c) {
+  const toml::table* t = sub_table(root, "impact", path);
+  if (!t) return;
+  TableReader r(*t, "impact", path);
+  ImpactSpec s;
+  s.v0 = r.positive("v0", s.v0);
+  s.density_ratio = r.positive("density_ratio", s.density_ratio);
+  s.strip_width = r.non_negative("strip_width", 0);
+  s.raft_height = r.non_negative("raft_height", 0);
+  if (auto f = r.number("landed_fraction")) {
+    if (!(*f > 0 && *f < 1)) r.fail("landed_fraction", "must lie in (0, 1)");
+    s.landed_fraction = *f;
+  }
+  s.max_time = r.non_negative("max_time", 0);
+  s.keep_spins = r.boolean("keep_spins").value_or(s.keep_spins);
+  r.finish();
+  if (c.prepare)
+    throw ConfigError(
+        path +
+        ": [impact] runs on a prepared bed: give it in its own config with [run] initial = \"bed.h5\"");
+  if (c.initial.empty())
+    throw ConfigError(path + ": [impact] needs a settled bed: [run] initial = \"bed.h5\" (from sid prepare)");
+  c.impact = s;
+}
+
 // Exactly one source of particles, and a box for a generator.
 void check_particle_source(const std::string& path, const RunConfig& c) {
   if (c.generate && !c.initial.empty())
@@ -540,12 +566,12 @@ RunConfig load_config(const std::string& path) {
     throw ConfigError(path + ": cannot read: " + e.what());
   }
   const std::set<std::string> known = {"domain",   "species", "interaction", "run",
-                                       "generate", "set",     "prepare"};
+                                       "generate", "set",     "prepare",     "impact"};
   for (const auto& [k, v] : root)
     if (!known.count(std::string(k.str())))
       throw ConfigError(where(path, k.source()) + ": " + std::string(k.str()) +
                         ": unknown table or key at top level (tables: domain, species, interaction, run, "
-                        "generate, set, prepare)");
+                        "generate, set, prepare, impact)");
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
 
   read_species(root, path, c);
@@ -554,6 +580,7 @@ RunConfig load_config(const std::string& path) {
   read_run(root, path, base, c);
   read_generate(root, path, c);
   read_prepare(root, path, base, c);
+  read_impact(root, path, c);
   check_particle_source(path, c);
   read_sets(root, path, c);
   return c;
@@ -653,6 +680,17 @@ std::string config_echo(const RunConfig& c) {
     sets.push_back(t);
   }
   if (!sets.empty()) root.insert("set", sets);
+  if (c.impact) {  // a resumed impact run reads its experiment back from here
+    const ImpactSpec& m = *c.impact;
+    toml::table t{{"v0", m.v0},
+                  {"density_ratio", m.density_ratio},
+                  {"landed_fraction", m.landed_fraction},
+                  {"keep_spins", m.keep_spins}};
+    if (m.strip_width > 0) t.insert("strip_width", m.strip_width);
+    if (m.raft_height > 0) t.insert("raft_height", m.raft_height);
+    if (m.max_time > 0) t.insert("max_time", m.max_time);
+    root.insert("impact", t);
+  }
   std::ostringstream o;
   o << "# sid effective configuration (defaults filled in), from " << c.path << "\n"
     << toml::toml_formatter{root} << "\n";

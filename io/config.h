@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "channel/impact_spec.h"
 #include "channel/prepare_spec.h"
 #include "core/species.h"
 #include "engine/generators.h"
@@ -37,6 +38,7 @@ struct RunConfig {
   std::string initial;  // resolved data-file path; empty when [generate] is used
   std::optional<GeneratorSpec> generate;
   std::optional<PrepareSpec> prepare;  // `sid prepare`: build the bed instead of reading or generating it
+  std::optional<ImpactSpec> impact;    // the wave experiment on the bed of [run] initial
   std::string checkpoint_initial;      // [run] initial names a sid checkpoint (.h5): full state, histories
   std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0 = only on a signal and at the end)
   int checkpoint_keep = 2;             // checkpoints kept in checkpoints/

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "channel/impact_stage.h"
 #include "driver/command_errors.h"
 #include "driver/exchange_setup.h"
 #include "driver/initial_conditions.h"
@@ -29,6 +30,14 @@ int export_instead(const RunOptions& opt, const RunConfig& cfg, const Simulation
     std::printf("sid: wrote %s/bed.data and %s/in.sid (run: cd %s && liggghts -in in.sid)\n",
                 opt.export_liggghts.c_str(), opt.export_liggghts.c_str(), opt.export_liggghts.c_str());
   return 0;
+}
+
+// The run's one stage: the impact experiment of an [impact] table, else [run] steps of plain stepping.
+std::unique_ptr<Stage> run_stage(const RunConfig& cfg, const Simulation& sim, Communicator& cm) {
+  if (!cfg.impact) return std::make_unique<TimedStage>("run", sim, cfg.steps);
+  std::vector<double> density;
+  for (const Species& sp : cfg.species) density.push_back(sp.density);
+  return std::make_unique<ImpactStage>(*cfg.impact, sim, cm, cfg.species.front().radius, cfg.steps, density);
 }
 
 }  // namespace
@@ -56,16 +65,22 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     sim.set_exchange(exchange.get());
     Communicator& cm = exchange->comm();
     place_run_start(sim, *exchange, start, cfg);
-    if (resuming && cfg.steps <= sim.counters().step)
+    if (resuming && !cfg.impact && cfg.steps <= sim.counters().step)
       throw ConfigError("the run in " + out.string() + " is already at step " +
                         std::to_string(sim.counters().step) + " (its checkpoint); --steps " +
                         std::to_string(cfg.steps) + " would do nothing: give the new total, larger than " +
                         std::to_string(sim.counters().step));
     if (!resuming) apply_sets(cfg, sim, cm);  // a resumed run already carries their effect
     if (!opt.export_liggghts.empty()) return export_instead(opt, cfg, sim, cm);
+    if (cfg.impact && cfg.impact_speed <= 0) cfg.impact_speed = cfg.impact->v0;  // the contact time at v0
     const std::string warn = check_start_timestep(cfg, sim, cm, start.r_min);
     if (!warn.empty() && root) std::cerr << "sid: " << warn << "\n";
-    if (cfg.thermo_every == 0) cfg.thermo_every = std::max<std::uint64_t>(1, cfg.steps / 100);
+    // About 100 thermo rows: over [run] steps, or over the time the impact's driver takes to cross the bed.
+    const double planned = cfg.steps > 0 || !cfg.impact
+                               ? static_cast<double>(cfg.steps)
+                               : cfg.sim.domain.length(0) / cfg.impact->v0 / cfg.sim.dt;
+    if (cfg.thermo_every == 0)
+      cfg.thermo_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(planned / 100));
     if (root && !resuming) std::ofstream(out / "config.toml") << config_echo(cfg);
     // A resumed run continues exactly where it stopped; a new run (also one starting from a checkpointed bed,
     // whose contact histories carry over) begins with the LIGGGHTS setup pass: lists, ghosts, t = 0 forces.
@@ -75,9 +90,18 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     }
     RunOutputs outputs(out, cfg, sim, *exchange, comm, resuming);
     Runner runner(sim, cm, RunnerOptions{quiet, cfg.progress_seconds});
-    TimedStage stage("run", sim, cfg.steps);
-    runner.add_stage(stage);
+    const std::unique_ptr<Stage> stage = run_stage(cfg, sim, cm);
+    runner.add_stage(*stage);
     outputs.schedule(runner);
+    if (resuming && cfg.impact) {  // inside the experiment where it stopped (a timed run needs only the step)
+      const auto x = nlohmann::json::parse(start.meta.extra_json, nullptr, false);
+      try {
+        runner.restore(x.at("runner"));
+      } catch (const std::exception& e) {
+        throw ConfigError(start.checkpoint + ": no impact state to resume from (" + e.what() + ")");
+      }
+      if (runner.finished()) throw ConfigError("the impact run in " + out.string() + " has already ended");
+    }
     const std::int64_t n0 = cm.sum_all(static_cast<std::int64_t>(sim.store().n_owned()));
     if (!quiet)
       std::cout << "sid: " << n0 << " particles, " << cfg.steps << " steps of " << cfg.sim.dt << " s -> "
@@ -96,9 +120,14 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     }
     stop_signals.release();
     const std::string final_checkpoint = outputs.finish(runner);
-    write_run_summary(out, cfg, config_path, sim, *exchange, runner, n0, start.checkpoint, final_checkpoint);
+    nlohmann::json results = nlohmann::json::object();
+    if (const auto* impact = dynamic_cast<const ImpactStage*>(stage.get())) results = impact_summary(*impact);
+    write_run_summary(out, cfg, config_path, sim, *exchange, runner, n0, start.checkpoint, final_checkpoint,
+                      results);
     if (!quiet) {
       for (const std::string& line : exchange->balance_log()) std::printf("sid: %s\n", line.c_str());
+      if (results.contains("end_reason"))
+        std::printf("sid: impact ended: %s\n", results["end_reason"].get<std::string>().c_str());
       const double wall = runner.process_wall_seconds();
       std::printf("sid: done in %.2f s (%.3g M particle-steps/s); results in %s\n", wall,
                   wall > 0 ? runner.particle_steps() / wall / 1e6 : 0.0, out.string().c_str());

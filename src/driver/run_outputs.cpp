@@ -49,7 +49,8 @@ void RunOutputs::schedule(Runner& runner) {
   runner.every(cfg_.snapshot_every, [this](Simulation&) { write_snapshot(); });
   runner.every(cfg_.dump_every, [this](Simulation&) { write_frame(); });
   runner.every(cfg_.checkpoint_every, [this, &runner](Simulation& sim) {
-    if (sim.counters().step < cfg_.steps) write_checkpoint(runner);  // the end state gets its own
+    // The end state gets its own (an impact run's end is not known in advance).
+    if (cfg_.steps == 0 || sim.counters().step < cfg_.steps) write_checkpoint(runner);
   });
 }
 
@@ -116,7 +117,8 @@ std::string RunOutputs::finish(const Runner& runner) {
 
 void write_run_summary(const fs::path& dir, const RunConfig& cfg, const std::string& config_path,
                        const Simulation& sim, DomainExchange& ex, const Runner& runner, std::int64_t n0,
-                       const std::string& resumed_from, const std::string& final_checkpoint) {
+                       const std::string& resumed_from, const std::string& final_checkpoint,
+                       const nlohmann::json& results) {
   Communicator& cm = ex.comm();
   auto global = [&](std::uint64_t v) { return cm.sum_all(static_cast<std::int64_t>(v)); };
   const EnergyReport e = reduce_energy(energy_report(sim), cm);
@@ -129,7 +131,7 @@ void write_run_summary(const fs::path& dir, const RunConfig& cfg, const std::str
   for (int ph = 0; ph < static_cast<int>(Phase::kCount); ++ph)
     phases[phase_name(static_cast<Phase>(ph))] = cm.max_all(sim.timers().seconds[ph]);
   const double wall = runner.process_wall_seconds();
-  const nlohmann::json j = {
+  nlohmann::json j = {
       {"sid_version", "0.1.0"},
       {"config", fs::absolute(config_path).string()},
       {"particles_initial", n0},
@@ -161,7 +163,24 @@ void write_run_summary(const fs::path& dir, const RunConfig& cfg, const std::str
       {"final_checkpoint", fs::relative(final_checkpoint, dir).string()},
       {"resumed_from", resumed_from},
   };
+  j.update(results);
   if (cm.rank() == 0) write_json_atomic((dir / "summary.json").string(), j);
+}
+
+nlohmann::json impact_summary(const ImpactStage& impact) {
+  double err = 0;
+  const double c = impact.front_speed(&err);
+  nlohmann::json front = nlohmann::json::array();
+  for (const auto& [t, x] : impact.front()) front.push_back({t, x});
+  return {{"end_reason", impact.end_reason()},
+          {"impact",
+           {{"piston_strip_grains", impact.started().strip},
+            {"piston_strip_movers", impact.started().strip_movers},
+            {"frozen_raft_grains", impact.started().raft},
+            {"peak_free_kinetic_J", impact.peak_kinetic()},
+            {"front_speed_m_per_s", c},
+            {"front_speed_stderr_m_per_s", err},
+            {"front_time_s_x_m", front}}}};
 }
 
 }  // namespace sid

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "channel/impact_stage.h"
 #include "decomposition/domain_exchange.h"
 #include "engine/runner.h"
 #include "engine/simulation.h"
@@ -46,9 +47,14 @@ class RunOutputs {
   std::FILE* traj_ = nullptr;
 };
 
-// summary.json of a finished run: counts, energies, timing per phase, decomposition.
+// summary.json of a finished run: counts, energies, timing per phase, decomposition, and the stage's
+// results (`results` keys are merged in).
 void write_run_summary(const std::filesystem::path& dir, const RunConfig& cfg, const std::string& config_path,
                        const Simulation& sim, DomainExchange& ex, const Runner& runner, std::int64_t n0,
-                       const std::string& resumed_from, const std::string& final_checkpoint);
+                       const std::string& resumed_from, const std::string& final_checkpoint,
+                       const nlohmann::json& results);
+
+// What an impact run reports: why it ended, the start sequence's counts, the front speed.
+nlohmann::json impact_summary(const ImpactStage& impact);
 
 }  // namespace sid

@@ -81,9 +81,11 @@ void Runner::progress(const Stage& st, double grains, double started) {
     std::snprintf(where, sizeof where, "step %llu", step);
   // The stage's name tells the stages of a command apart; a one-stage command's line starts with the step.
   const std::string label = stages_.size() > 1 ? st.name() + ": " : std::string();
-  std::printf("%s%s  t = %.6g s  %.3g M particle-steps/s  %sETA %s  [%s]\n", label.c_str(), where,
+  const std::string status = st.status();
+  std::printf("%s%s  t = %.6g s  %.3g M particle-steps/s  %sETA %s  [%s]%s%s\n", label.c_str(), where,
               sim_.counters().time, rate / 1e6, st.last_step() > 0 ? "" : "stage ",
-              hms(rate > 0 && left >= 0 ? left * grains / rate : -1.0).c_str(), sim_.timers().top(3).c_str());
+              hms(rate > 0 && left >= 0 ? left * grains / rate : -1.0).c_str(), sim_.timers().top(3).c_str(),
+              status.empty() ? "" : "  ", status.c_str());
   std::fflush(stdout);
 }
 
@@ -103,7 +105,8 @@ nlohmann::json Runner::state() const {
 void Runner::restore(const nlohmann::json& j) {
   try {
     stage_ = j.at("stage_index").get<std::size_t>();
-    if (stage_ >= stages_.size() || stages_[stage_]->name() != j.at("stage").get<std::string>())
+    const bool finished = stage_ == stages_.size() && j.at("stage").get<std::string>().empty();
+    if (!finished && (stage_ >= stages_.size() || stages_[stage_]->name() != j.at("stage").get<std::string>()))
       throw std::invalid_argument("the checkpoint is in stage '" + j.at("stage").get<std::string>() +
                                   "', which this command does not have");
     entered_ = j.at("entered").get<bool>();

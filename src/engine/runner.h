@@ -36,6 +36,7 @@ class Runner {
   // Before run(): continue inside the stage `state` names (the Simulation restored from the same checkpoint).
   void restore(const nlohmann::json& state);
 
+  bool finished() const { return stage_ >= stages_.size(); }  // every stage done
   double wall_seconds() const;                               // stepping time, including that before a resume
   double particle_steps() const { return particle_steps_; }  // stepped by this process
   double process_wall_seconds() const { return process_wall_; }

@@ -29,6 +29,8 @@ class Stage {
   virtual double steps_left(std::uint64_t in_block) const = 0;
   // The step number the stage ends at when it is known in advance (a timed run), else 0.
   virtual std::uint64_t last_step() const { return 0; }
+  // A short live reading for the progress line (e.g. the wave front), or empty.
+  virtual std::string status() const { return {}; }
   // What the stage must remember across a stop (counters, interval numbers).
   virtual nlohmann::json state() const { return nlohmann::json::object(); }
   virtual void restore(const nlohmann::json&) {}

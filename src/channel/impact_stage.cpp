@@ -1,0 +1,181 @@
+#include "channel/impact_stage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sensors/bed_measurements.h"
+
+namespace sid {
+
+ImpactStart start_impact(Simulation& sim, Communicator& comm, const ImpactSpec& spec, double base_radius,
+                         const std::vector<double>& species_density) {
+  ParticleStore& s = sim.store();
+  const Domain& d = sim.settings().domain;
+  const double raft = spec.raft_height > 0 ? spec.raft_height : 1.6 * base_radius;
+  const double strip = spec.strip_width > 0 ? spec.strip_width : 2.0 * base_radius;
+  // `velocity all set 0 0 0` and `run 1`: the settled bed at rest, its settling spins kept as the decks do.
+  for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    s.v[i].setZero();
+    if (!spec.keep_spins) s.w[i].setZero();
+  }
+  sim.mark_dirty();
+  sim.step();
+  // `fix freeze` on the raft (a prepared bed froze it already: the same rule only adds grains), then
+  // `velocity pistons set v0`: the strip at every height, its raft grains becoming the sliding driver.
+  ImpactStart st;
+  for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    if (s.x[i][2] < d.lo[2] + raft) {
+      s.flags[i] |= kFrozen;
+      s.v[i].setZero();
+    }
+    st.raft += s.frozen(i);
+    if (s.x[i][0] < d.lo[0] + strip) {
+      s.v[i] = Vec3(spec.v0, 0, 0);
+      const double r = s.radius[i];
+      s.mass[i] = 4.0 / 3.0 * M_PI * r * r * r * spec.density_ratio * species_density[s.species[i]];
+      ++st.strip;
+      st.strip_movers += s.frozen(i);
+    }
+  }
+  std::int64_t counts[3] = {st.strip, st.strip_movers, st.raft};
+  comm.sum(std::span<std::int64_t>(counts, 3));
+  st.strip = counts[0], st.strip_movers = counts[1], st.raft = counts[2];
+  sim.mark_dirty();  // movers are classified and the setup pass runs at the next step
+  return st;
+}
+
+double wave_front_x(const Simulation& sim, Communicator& comm, double v_front) {
+  const ParticleStore& s = sim.store();
+  double front = -1e300;
+  const double v2 = v_front * v_front;
+  for (std::size_t i = 0; i < s.n_owned(); ++i)
+    if (!s.frozen(i) && s.v[i].squaredNorm() > v2) front = std::max(front, s.x[i][0]);
+  return comm.max_all(front);
+}
+
+ImpactStage::ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communicator& comm,
+                         double base_radius, std::uint64_t step_limit, std::vector<double> species_density)
+    : spec_(spec),
+      comm_(comm),
+      base_r_(base_radius),
+      step_limit_(step_limit),
+      density_(std::move(species_density)) {
+  const SimulationSettings& st = sim.settings();
+  const Domain& d = st.domain;
+  x_lo_ = d.lo[0];
+  x_hi_ = d.hi[0];
+  const double g = std::max(st.gravity.norm(), 1e-12);
+  // Moving faster than this: reached by the wave (a settled bed at rest creeps far slower).
+  v_front_ = 1e-3 * spec.v0 + 0.1 * std::sqrt(g * base_radius);
+  max_time_ = spec.max_time > 0 ? spec.max_time
+                                : 3.0 * d.length(0) / spec.v0 + 10.0 * std::sqrt(2.0 * d.length(2) / g);
+  // Checks every 0.2 ms of simulated time: the front advances about one sensor pitch at 10 m/s.
+  block_ = std::max<std::uint64_t>(10, static_cast<std::uint64_t>(std::llround(2e-4 / st.dt)));
+  dt_ = st.dt;
+}
+
+void ImpactStage::enter(Simulation& sim) {
+  start_ = start_impact(sim, comm_, spec_, base_r_, density_);
+  t0_ = sim.counters().time;
+}
+
+std::uint64_t ImpactStage::block_steps(const Simulation& sim) const {
+  if (step_limit_ == 0) return block_;
+  const std::uint64_t step = sim.counters().step;
+  return step >= step_limit_ ? 0 : std::min(block_, step_limit_ - step);
+}
+
+bool ImpactStage::done(Simulation& sim) {
+  t_now_ = sim.counters().time;
+  const double x = wave_front_x(sim, comm_, v_front_);
+  // The farthest point the wave has reached, recorded when it advances.
+  if (x >= x_lo_ && (front_.empty() || x > front_.back().second)) front_.push_back({t_now_ - t0_, x});
+  last_ke_ = comm_.sum_all_double(settle_state(sim).kinetic_sum);
+  peak_ke_ = std::max(peak_ke_, last_ke_);
+  const std::int64_t movers = comm_.sum_all(static_cast<std::int64_t>(
+      std::count_if(sim.store().flags.begin(), sim.store().flags.begin() + sim.store().n_owned(),
+                    [](std::uint8_t f) { return (f & kMover) != 0; })));
+  const double reach = front_.empty() ? x_lo_ : front_.back().second;
+  const bool arrived = reach >= x_hi_ - 4.0 * base_r_;
+  const bool landed = last_ke_ < spec_.landed_fraction * peak_ke_;
+  char why[200];
+  if (arrived && landed && movers == 0) {
+    std::snprintf(
+        why, sizeof why,
+        "the wave reached the far end, the driver left, the free kinetic energy fell to %.2g %% of its "
+        "peak",
+        100.0 * last_ke_ / peak_ke_);
+  } else if (t_now_ - t0_ >= max_time_) {
+    std::snprintf(why, sizeof why, "time limit %.4g s (front at %.4g m%s)", max_time_, reach,
+                  arrived ? ", lofted grains still moving" : ", short of the far end");
+  } else if (step_limit_ > 0 && sim.counters().step >= step_limit_) {
+    std::snprintf(why, sizeof why, "step limit %llu ([run] steps; front at %.4g m)",
+                  static_cast<unsigned long long>(step_limit_), reach);
+  } else {
+    return false;
+  }
+  reason_ = why;
+  return true;
+}
+
+double ImpactStage::steps_left(std::uint64_t in_block) const {
+  // Until the driver leaves (L / v0), plus the landing time: a rough guide, capped by the limits.
+  const double expected = std::min(max_time_, 1.2 * (x_hi_ - x_lo_) / spec_.v0);
+  const double dt_block =
+      front_.size() > 1 ? (front_[1].first - front_[0].first) / static_cast<double>(block_) : 0;
+  if (dt_block <= 0) return -1;
+  return (expected - (t_now_ - t0_)) / dt_block - static_cast<double>(in_block);
+}
+
+double ImpactStage::front_speed(double* stderr_out) const {
+  // Least squares of front position against time over the middle half of the channel (the DSW).
+  const double L = x_hi_ - x_lo_, a = x_lo_ + 0.25 * L, b = x_hi_ - 0.25 * L;
+  double n = 0, st = 0, sx = 0, stt = 0, stx = 0;
+  for (const auto& [t, x] : front_)
+    if (x >= a && x <= b) n += 1, st += t, sx += x, stt += t * t, stx += t * x;
+  if (n < 3) return 0;
+  const double den = n * stt - st * st;
+  if (den <= 0) return 0;
+  const double slope = (n * stx - st * sx) / den, icpt = (sx - slope * st) / n;
+  if (stderr_out) {
+    double ss = 0;
+    for (const auto& [t, x] : front_)
+      if (x >= a && x <= b) ss += (x - icpt - slope * t) * (x - icpt - slope * t);
+    *stderr_out = std::sqrt(ss / (n - 2) / (stt - st * st / n));
+  }
+  return slope;
+}
+
+std::string ImpactStage::status() const {
+  if (front_.empty()) return {};
+  char speed[64] = "";
+  if (const double c = front_speed(); c > 0) std::snprintf(speed, sizeof speed, ", c_front %.3g m/s", c);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "front %.4g m (%.0f R)%s, free KE %.3g J", front_.back().second,
+                (front_.back().second - x_lo_) / base_r_, speed, last_ke_);
+  return buf;
+}
+
+nlohmann::json ImpactStage::state() const {
+  nlohmann::json f = nlohmann::json::array();
+  for (const auto& [t, x] : front_) f.push_back({t, x});
+  return {{"t0", t0_},
+          {"peak_kinetic_J", peak_ke_},
+          {"front", f},
+          {"strip", start_.strip},
+          {"strip_movers", start_.strip_movers},
+          {"raft", start_.raft}};
+}
+
+void ImpactStage::restore(const nlohmann::json& j) {
+  t0_ = j.at("t0").get<double>();
+  peak_ke_ = j.at("peak_kinetic_J").get<double>();
+  front_.clear();
+  for (const auto& p : j.at("front")) front_.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
+  start_.strip = j.at("strip").get<std::int64_t>();
+  start_.strip_movers = j.at("strip_movers").get<std::int64_t>();
+  start_.raft = j.at("raft").get<std::int64_t>();
+}
+
+}  // namespace sid

@@ -1,0 +1,61 @@
+#pragma once
+// The impact run (the paper's experiment): the decks' start sequence, then stepping until the physics says
+// the run is over: the wave front has reached the far end and the lofted grains have landed (or a limit).
+// Piston movers leaving through the far end are removed and counted by the engine, as LIGGGHTS does.
+#include <string>
+#include <vector>
+
+#include "channel/impact_spec.h"
+#include "decomposition/communicator.h"
+#include "engine/stage.h"
+
+namespace sid {
+
+// The start sequence on a settled bed (PHYSICS.md 3.3): every velocity zeroed (spins kept unless
+// keep_spins is off), one step, the floor raft frozen (centre below floor + raft), the piston strip (centre
+// within strip of the xlo face, at every height, raft grains included) given v0 along x and density
+// density_ratio x rho; the next step runs the setup pass. Returns the global number of strip grains.
+struct ImpactStart {
+  std::int64_t strip = 0, strip_movers = 0, raft = 0;
+};
+ImpactStart start_impact(Simulation& sim, Communicator& comm, const ImpactSpec& spec, double base_radius,
+                         const std::vector<double>& species_density);
+
+// The wave front, as the farthest free grain (from the piston face) moving faster than v_front.
+double wave_front_x(const Simulation& sim, Communicator& comm, double v_front);
+
+class ImpactStage : public Stage {
+ public:
+  ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communicator& comm, double base_radius,
+              std::uint64_t step_limit, std::vector<double> species_density);
+  std::string name() const override { return "impact"; }
+  void enter(Simulation& sim) override;
+  std::uint64_t block_steps(const Simulation& sim) const override;
+  bool done(Simulation& sim) override;
+  double steps_left(std::uint64_t in_block) const override;
+  std::string status() const override;
+  nlohmann::json state() const override;
+  void restore(const nlohmann::json& j) override;
+
+  // Results.
+  const std::string& end_reason() const { return reason_; }
+  // Front samples (time since the start s, farthest x reached m) whenever it advanced, and the fitted front
+  // speed over the middle half of the channel.
+  const std::vector<std::pair<double, double>>& front() const { return front_; }
+  double front_speed(double* stderr_out = nullptr) const;
+  const ImpactStart& started() const { return start_; }
+  double peak_kinetic() const { return peak_ke_; }
+
+ private:
+  ImpactSpec spec_;
+  Communicator& comm_;
+  double base_r_, x_lo_, x_hi_, v_front_, max_time_, dt_ = 0, t0_ = 0;
+  std::uint64_t block_, step_limit_;
+  std::vector<double> density_;
+  ImpactStart start_;
+  std::vector<std::pair<double, double>> front_;
+  double peak_ke_ = 0, last_ke_ = 0, t_now_ = 0;
+  std::string reason_;
+};
+
+}  // namespace sid
