@@ -4,9 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sensors/bed_measurements.h"
-
 namespace sid {
+
+namespace {
+double species_density_front(const std::vector<double>& density) {
+  return density.empty() ? 2500.0 : density.front();
+}
+}  // namespace
 
 ImpactStart start_impact(Simulation& sim, Communicator& comm, const ImpactSpec& spec, double base_radius,
                          const std::vector<double>& species_density) {
@@ -45,6 +49,19 @@ ImpactStart start_impact(Simulation& sim, Communicator& comm, const ImpactSpec& 
   return st;
 }
 
+double free_kinetic_energy(const Simulation& sim, Communicator& comm, double quantum) {
+  const ParticleStore& s = sim.store();
+  std::int64_t q = 0;  // whole quanta per grain: the same total on any rank count, so the same end step
+  for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    if (s.frozen(i)) continue;
+    const double r = s.radius[i];
+    const double inertia = 0.4 * s.mass[i] * r * r;
+    const double ke = 0.5 * s.mass[i] * s.v[i].squaredNorm() + 0.5 * inertia * s.w[i].squaredNorm();
+    q += std::llround(ke / quantum);
+  }
+  return static_cast<double>(comm.sum_all(q)) * quantum;
+}
+
 double wave_front_x(const Simulation& sim, Communicator& comm, double v_front) {
   const ParticleStore& s = sim.store();
   double front = -1e300;
@@ -73,6 +90,9 @@ ImpactStage::ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communic
   // Checks every 0.2 ms of simulated time: the front advances about one sensor pitch at 10 m/s.
   block_ = std::max<std::uint64_t>(10, static_cast<std::uint64_t>(std::llround(2e-4 / st.dt)));
   dt_ = st.dt;
+  // A base grain at v0 holds ~5e12 quanta: 600k of them fit in 63 bits; resolution far below any threshold.
+  const double m_base = 4.0 / 3.0 * M_PI * std::pow(base_radius, 3) * species_density_front(density_);
+  ke_quantum_ = 1e-13 * m_base * spec.v0 * spec.v0;
 }
 
 void ImpactStage::enter(Simulation& sim) {
@@ -91,7 +111,7 @@ bool ImpactStage::done(Simulation& sim) {
   const double x = wave_front_x(sim, comm_, v_front_);
   // The farthest point the wave has reached, recorded when it advances.
   if (x >= x_lo_ && (front_.empty() || x > front_.back().second)) front_.push_back({t_now_ - t0_, x});
-  last_ke_ = comm_.sum_all_double(settle_state(sim).kinetic_sum);
+  last_ke_ = free_kinetic_energy(sim, comm_, ke_quantum_);
   peak_ke_ = std::max(peak_ke_, last_ke_);
   const std::int64_t movers = comm_.sum_all(static_cast<std::int64_t>(
       std::count_if(sim.store().flags.begin(), sim.store().flags.begin() + sim.store().n_owned(),

@@ -21,6 +21,10 @@ struct ImpactStart {
 ImpactStart start_impact(Simulation& sim, Communicator& comm, const ImpactSpec& spec, double base_radius,
                          const std::vector<double>& species_density);
 
+// Kinetic energy (translation + rotation) of the free grains, summed in whole `quantum`s per grain so that
+// every rank count gets the same bits.
+double free_kinetic_energy(const Simulation& sim, Communicator& comm, double quantum);
+
 // The wave front, as the farthest free grain (from the piston face) moving faster than v_front.
 double wave_front_x(const Simulation& sim, Communicator& comm, double v_front);
 
@@ -54,7 +58,7 @@ class ImpactStage : public Stage {
   std::vector<double> density_;
   ImpactStart start_;
   std::vector<std::pair<double, double>> front_;
-  double peak_ke_ = 0, last_ke_ = 0, t_now_ = 0;
+  double peak_ke_ = 0, last_ke_ = 0, t_now_ = 0, ke_quantum_ = 0;
   std::string reason_;
 };
 
