@@ -50,6 +50,10 @@ target_link_libraries(sid_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_js
 add_library(sid_sensors STATIC
   src/sensors/diagnostics.cpp
   src/sensors/bed_measurements.cpp
+  src/sensors/sensor_grid.cpp
+  src/sensors/wave_detectors.cpp
+  src/sensors/wave_fits.cpp
+  src/sensors/sensor_reducer.cpp
   src/analysis/slice_packing.cpp
 )
 target_link_libraries(sid_sensors PUBLIC sid_engine)

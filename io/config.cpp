@@ -519,6 +519,51 @@ void read_impact(const toml::table& root, const std::string& path, RunConfig& c)
   c.impact = s;
 }
 
+void read_sensors(const toml::table& root, const std::string& path, RunConfig& c) {
+  const toml::table* t = sub_table(root, "sensors", path);
+  if (t && !c.impact) throw ConfigError(path + ": [sensors] measure an impact run: add an [impact] table");
+  if (!c.impact) return;
+  SensorSettings s;
+  // The authors' peak threshold: 100 at v0 = 10 m/s, 10 otherwise.
+  s.detect.peak_threshold = c.impact->v0 >= 10.0 ? 100.0 : 10.0;
+  if (!t) {
+    c.sensors = s;
+    return;
+  }
+  TableReader r(*t, "sensors", path);
+  const bool enabled = r.boolean("enabled").value_or(true);
+  s.pitch = r.non_negative("pitch", 0);
+  if (auto m = r.string("membership")) {
+    if (*m == "whole")
+      s.rule = SensorMembership::kWhole;
+    else if (*m == "centre")
+      s.rule = SensorMembership::kCentre;
+    else
+      r.fail("membership", "must be \"whole\" (the authors') or \"centre\"");
+  }
+  if (auto e = r.integer("every")) {
+    if (*e < 0) r.fail("every", "must be >= 0");
+    s.every = static_cast<std::uint64_t>(*e);
+  }
+  s.detect.peak_threshold = r.positive("peak_threshold", s.detect.peak_threshold);
+  if (auto w = r.integer("smoothing")) {
+    if (*w < 1 || *w % 2 == 0) r.fail("smoothing", "must be an odd number >= 1");
+    s.detect.smoothing = static_cast<int>(*w);
+  }
+  if (auto p = r.number("prominence")) {
+    if (!(*p > 0 && *p <= 1)) r.fail("prominence", "must lie in (0, 1]");
+    s.detect.prominence = *p;
+  }
+  for (const char* key : {"cw_range_R", "cp_range_R"})
+    if (auto v = r.numbers(key, 2)) {
+      if (!((*v)[0] >= 0 && (*v)[1] > (*v)[0])) r.fail(key, "must be [from, to] with 0 <= from < to");
+      double* dst = std::string(key) == "cw_range_R" ? s.cw_range : s.cp_range;
+      dst[0] = (*v)[0], dst[1] = (*v)[1];
+    }
+  r.finish();
+  if (enabled) c.sensors = s;
+}
+
 // Exactly one source of particles, and a box for a generator.
 void check_particle_source(const std::string& path, const RunConfig& c) {
   if (c.generate && !c.initial.empty())
@@ -571,7 +616,7 @@ RunConfig load_config(const std::string& path) {
     if (!known.count(std::string(k.str())))
       throw ConfigError(where(path, k.source()) + ": " + std::string(k.str()) +
                         ": unknown table or key at top level (tables: domain, species, interaction, run, "
-                        "generate, set, prepare, impact)");
+                        "generate, set, prepare, impact, sensors)");
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
 
   read_species(root, path, c);
@@ -581,6 +626,7 @@ RunConfig load_config(const std::string& path) {
   read_generate(root, path, c);
   read_prepare(root, path, base, c);
   read_impact(root, path, c);
+  read_sensors(root, path, c);
   check_particle_source(path, c);
   read_sets(root, path, c);
   return c;
@@ -690,6 +736,19 @@ std::string config_echo(const RunConfig& c) {
     if (m.raft_height > 0) t.insert("raft_height", m.raft_height);
     if (m.max_time > 0) t.insert("max_time", m.max_time);
     root.insert("impact", t);
+    toml::table st{{"enabled", c.sensors.has_value()}};
+    if (c.sensors) {
+      const SensorSettings& m = *c.sensors;
+      if (m.pitch > 0) st.insert("pitch", m.pitch);
+      st.insert("membership", m.rule == SensorMembership::kWhole ? "whole" : "centre");
+      if (m.every > 0) st.insert("every", static_cast<std::int64_t>(m.every));
+      st.insert("peak_threshold", m.detect.peak_threshold);
+      st.insert("smoothing", m.detect.smoothing);
+      st.insert("prominence", m.detect.prominence);
+      st.insert("cw_range_R", toml::array{m.cw_range[0], m.cw_range[1]});
+      st.insert("cp_range_R", toml::array{m.cp_range[0], m.cp_range[1]});
+    }
+    root.insert("sensors", st);
   }
   std::ostringstream o;
   o << "# sid effective configuration (defaults filled in), from " << c.path << "\n"

@@ -35,9 +35,7 @@ int export_instead(const RunOptions& opt, const RunConfig& cfg, const Simulation
 // The run's one stage: the impact experiment of an [impact] table, else [run] steps of plain stepping.
 std::unique_ptr<Stage> run_stage(const RunConfig& cfg, const Simulation& sim, Communicator& cm) {
   if (!cfg.impact) return std::make_unique<TimedStage>("run", sim, cfg.steps);
-  std::vector<double> density;
-  for (const Species& sp : cfg.species) density.push_back(sp.density);
-  return std::make_unique<ImpactStage>(*cfg.impact, sim, cm, cfg.species.front().radius, cfg.steps, density);
+  return std::make_unique<ImpactStage>(*cfg.impact, sim, cm, cfg.species, cfg.steps, cfg.sensors);
 }
 
 }  // namespace

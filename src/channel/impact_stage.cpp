@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+
+#include "theory/sound_speed.h"
 
 namespace sid {
-
-namespace {
-double species_density_front(const std::vector<double>& density) {
-  return density.empty() ? 2500.0 : density.front();
-}
-}  // namespace
 
 ImpactStart start_impact(Simulation& sim, Communicator& comm, const ImpactSpec& spec, double base_radius,
                          const std::vector<double>& species_density) {
@@ -72,12 +69,15 @@ double wave_front_x(const Simulation& sim, Communicator& comm, double v_front) {
 }
 
 ImpactStage::ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communicator& comm,
-                         double base_radius, std::uint64_t step_limit, std::vector<double> species_density)
+                         const std::vector<Species>& species, std::uint64_t step_limit,
+                         std::optional<SensorSettings> sensors)
     : spec_(spec),
       comm_(comm),
-      base_r_(base_radius),
+      base_r_(species.front().radius),
       step_limit_(step_limit),
-      density_(std::move(species_density)) {
+      sensor_settings_(std::move(sensors)) {
+  const double base_radius = base_r_;
+  for (const Species& sp : species) density_.push_back(sp.density);
   const SimulationSettings& st = sim.settings();
   const Domain& d = st.domain;
   x_lo_ = d.lo[0];
@@ -90,14 +90,38 @@ ImpactStage::ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communic
   // Checks every 0.2 ms of simulated time: the front advances about one sensor pitch at 10 m/s.
   block_ = std::max<std::uint64_t>(10, static_cast<std::uint64_t>(std::llround(2e-4 / st.dt)));
   dt_ = st.dt;
+  // The sensors sample at least 10 times while the front crosses one: the front moves at about v0 in a DSW,
+  // at the sound speed c0 (paper eq. 5 at the floor depth) when v0 < c0.
+  const Species& s0 = species.front();
+  const double c0 = theory::sound_speed_at_depth(s0.youngs_modulus, s0.poisson_ratio, s0.density, s0.radius,
+                                                 0.6, g, d.length(2));
+  wave_speed_ = std::max(spec.v0, c0);
+  // Sensor sums in quanta of 2^-40 of a wave-scale force (Hertz at 1 % R overlap) and of v0.
+  const double e_eq = s0.youngs_modulus / (2.0 * (1.0 - s0.poisson_ratio * s0.poisson_ratio));
+  const double k_hertz = 4.0 / 3.0 * e_eq * std::sqrt(0.5 * s0.radius);
+  quanta_ = sensor_quanta(s0.radius, k_hertz * std::pow(0.01 * s0.radius, 1.5), std::max(spec.v0, 1.0));
   // A base grain at v0 holds ~5e12 quanta: 600k of them fit in 63 bits; resolution far below any threshold.
-  const double m_base = 4.0 / 3.0 * M_PI * std::pow(base_radius, 3) * species_density_front(density_);
+  const double m_base = 4.0 / 3.0 * M_PI * std::pow(base_radius, 3) * density_.front();
   ke_quantum_ = 1e-13 * m_base * spec.v0 * spec.v0;
 }
 
 void ImpactStage::enter(Simulation& sim) {
   start_ = start_impact(sim, comm_, spec_, base_r_, density_);
   t0_ = sim.counters().time;
+  if (sensor_settings_) {
+    sensors_ = std::make_unique<SensorReducer>(sim, *sensor_settings_, base_r_, wave_speed_, quanta_);
+    sensors_->attach(sim);
+  }
+}
+
+void ImpactStage::resume(Simulation& sim) {
+  if (!sensor_settings_) return;
+  if (!saved_sensors_.is_object())
+    throw std::invalid_argument("the checkpoint holds no sensor grid to continue");
+  sensors_ = std::make_unique<SensorReducer>(sim, *sensor_settings_, base_r_, wave_speed_, quanta_,
+                                             saved_sensors_.at("grain_line_m").get<double>());
+  sensors_->restore(saved_sensors_);
+  sensors_->attach(sim);
 }
 
 std::uint64_t ImpactStage::block_steps(const Simulation& sim) const {
@@ -180,12 +204,14 @@ std::string ImpactStage::status() const {
 nlohmann::json ImpactStage::state() const {
   nlohmann::json f = nlohmann::json::array();
   for (const auto& [t, x] : front_) f.push_back({t, x});
-  return {{"t0", t0_},
-          {"peak_kinetic_J", peak_ke_},
-          {"front", f},
-          {"strip", start_.strip},
-          {"strip_movers", start_.strip_movers},
-          {"raft", start_.raft}};
+  nlohmann::json j = {{"t0", t0_},
+                      {"peak_kinetic_J", peak_ke_},
+                      {"front", f},
+                      {"strip", start_.strip},
+                      {"strip_movers", start_.strip_movers},
+                      {"raft", start_.raft}};
+  if (sensors_) j["sensors"] = sensors_->state();
+  return j;
 }
 
 void ImpactStage::restore(const nlohmann::json& j) {
@@ -196,6 +222,7 @@ void ImpactStage::restore(const nlohmann::json& j) {
   start_.strip = j.at("strip").get<std::int64_t>();
   start_.strip_movers = j.at("strip_movers").get<std::int64_t>();
   start_.raft = j.at("raft").get<std::int64_t>();
+  if (j.contains("sensors")) saved_sensors_ = j.at("sensors");
 }
 
 }  // namespace sid

@@ -2,12 +2,16 @@
 // The impact run (the paper's experiment): the decks' start sequence, then stepping until the physics says
 // the run is over: the wave front has reached the far end and the lofted grains have landed (or a limit).
 // Piston movers leaving through the far end are removed and counted by the engine, as LIGGGHTS does.
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "channel/impact_spec.h"
+#include "core/species.h"
 #include "decomposition/communicator.h"
 #include "engine/stage.h"
+#include "sensors/sensor_reducer.h"
 
 namespace sid {
 
@@ -30,10 +34,16 @@ double wave_front_x(const Simulation& sim, Communicator& comm, double v_front);
 
 class ImpactStage : public Stage {
  public:
-  ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communicator& comm, double base_radius,
-              std::uint64_t step_limit, std::vector<double> species_density);
+  // `sensors`: the sensor grid measuring the wave (none without).
+  ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communicator& comm,
+              const std::vector<Species>& species, std::uint64_t step_limit,
+              std::optional<SensorSettings> sensors);
   std::string name() const override { return "impact"; }
   void enter(Simulation& sim) override;
+  void resume(Simulation& sim) override;
+  void leave(Simulation&) override {
+    if (sensors_) sensors_->finish();
+  }
   std::uint64_t block_steps(const Simulation& sim) const override;
   bool done(Simulation& sim) override;
   double steps_left(std::uint64_t in_block) const override;
@@ -49,6 +59,8 @@ class ImpactStage : public Stage {
   double front_speed(double* stderr_out = nullptr) const;
   const ImpactStart& started() const { return start_; }
   double peak_kinetic() const { return peak_ke_; }
+  SensorReducer* sensors() { return sensors_.get(); }
+  const SensorReducer* sensors() const { return sensors_.get(); }
 
  private:
   ImpactSpec spec_;
@@ -56,6 +68,11 @@ class ImpactStage : public Stage {
   double base_r_, x_lo_, x_hi_, v_front_, max_time_, dt_ = 0, t0_ = 0;
   std::uint64_t block_, step_limit_;
   std::vector<double> density_;
+  std::optional<SensorSettings> sensor_settings_;
+  std::unique_ptr<SensorReducer> sensors_;
+  double wave_speed_ = 0;  // for the sampling interval: the faster of v0 and the bed's sound speed
+  SensorQuanta quanta_;
+  nlohmann::json saved_sensors_;  // restored state, applied when resume() rebuilds the grid
   ImpactStart start_;
   std::vector<std::pair<double, double>> front_;
   double peak_ke_ = 0, last_ke_ = 0, t_now_ = 0, ke_quantum_ = 0;

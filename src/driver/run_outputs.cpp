@@ -180,7 +180,8 @@ nlohmann::json impact_summary(const ImpactStage& impact) {
             {"peak_free_kinetic_J", impact.peak_kinetic()},
             {"front_speed_m_per_s", c},
             {"front_speed_stderr_m_per_s", err},
-            {"front_time_s_x_m", front}}}};
+            {"front_time_s_x_m", front}}},
+          {"sensors", impact.sensors() ? impact.sensors()->results() : nlohmann::json()}};
 }
 
 }  // namespace sid

@@ -1,0 +1,58 @@
+#pragma once
+// The sensor grid as a distributed reducer: each rank sums its own whole columns (no message), every
+// `every` steps the samples are gathered to rank 0 (one collective), where the per-sensor detectors run.
+// The contact sums come from a contact observer of the force pass itself (no second evaluation).
+#include <cmath>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "decomposition/communicator.h"
+#include "engine/simulation.h"
+#include "sensors/sensor_grid.h"
+#include "sensors/sensor_settings.h"
+#include "sensors/wave_detectors.h"
+#include "sensors/wave_fits.h"
+
+namespace sid {
+
+// At least 10 samples while the front crosses one sensor at `wave_speed`.
+std::uint64_t sensor_sampling_steps(double pitch, double wave_speed, double dt);
+
+class SensorReducer {
+ public:
+  // The grid over the bed as it is now (the grain line is a collective over the surface cells), or with a
+  // given grain line (a resumed run: the grid of the start).
+  SensorReducer(const Simulation& sim, const SensorSettings& set, double base_radius, double wave_speed,
+                SensorQuanta quanta, double grain_line = std::nan(""));
+  // Registers the contact observer and the end-of-step sampling on `sim`; sampling starts now.
+  void attach(Simulation& sim);
+  // Ends the filtered detectors (rank 0).
+  void finish();
+
+  const SensorGeometry& geometry() const { return geo_; }
+  std::uint64_t every() const { return every_; }
+  const std::vector<SensorDetector>& detectors() const { return det_; }  // rank 0: every sensor
+  // Farthest column centre (m) where some row has seen the wave arrive, on rank 0 (x_lo before any).
+  double front_x() const;
+  // Fits and profiles (rank 0).
+  nlohmann::json results() const;
+  nlohmann::json state() const;  // the detectors, for a stop checkpoint (rank 0; empty elsewhere)
+  void restore(const nlohmann::json& j);
+
+ private:
+  void sample(const Simulation& sim);
+  SpeedFit row_fit(int row, const double range[2], bool arrival) const;
+
+  SensorSettings set_;
+  double base_r_, width_;
+  SensorGeometry geo_;
+  SensorQuanta q_;
+  std::uint64_t every_ = 1;
+  double t0_ = 0;
+  GrainContactSums sums_;
+  std::vector<SensorDetector> det_;
+  bool root_ = false;
+};
+
+}  // namespace sid

@@ -1,0 +1,29 @@
+#pragma once
+// What a [sensors] table sets (docs/measurements.md): the grid, its sampling and the wave detectors.
+#include <cstdint>
+
+namespace sid {
+
+enum class SensorMembership {
+  kWhole,   // the authors': the grain lies wholly inside (centre at least r from the column and row edges)
+  kCentre,  // the grain's centre lies inside
+};
+
+struct DetectorSettings {
+  double peak_threshold = 100;  // the authors': (peak - F0) / F0 above this (100 at v0 = 10 m/s, else 10)
+  int baseline_samples = 3;     // F0: mean of the first samples of |mean F_x|
+  int smoothing = 5;            // filtered detector: centred moving average over this many samples (odd)
+  double prominence = 0.5;  // filtered detector: first smoothed maximum above this fraction of the largest
+  double arrival_force = 1e-7;  // the authors' arrival: mean |F| above this (N), or 100 x its start value
+};
+
+struct SensorSettings {
+  double pitch = 0;                                  // m; 0 = 4 R (the authors' 5 mm at R = 1.25 mm)
+  SensorMembership rule = SensorMembership::kWhole;  // the authors' rule
+  std::uint64_t every = 0;                           // steps between samples; 0 = from the physics
+  DetectorSettings detect;
+  double cw_range[2] = {6, 46};    // column centres (x - x_lo) / R of the c_w fit (the authors' bins 2..12)
+  double cp_range[2] = {78, 158};  // ... of the c_p fit (bins 20..40)
+};
+
+}  // namespace sid
