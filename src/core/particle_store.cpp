@@ -1,119 +1,100 @@
 #include "core/particle_store.h"
 
 #include <stdexcept>
+#include <type_traits>
 
 namespace sid {
 
+namespace {
+template <class F>
+constexpr bool owned_only() {
+  return F::extent != Extent::kAll;
+}
+}  // namespace
+
 void ParticleStore::set_wall_count(int n) {
   n_walls = n;
-  wall_history.assign(n_owned_ * n, ContactHistory{});
-  wall_touch.assign(n_owned_, 0);
+  for_each_field(*this, [&](const auto& field, auto& v) {
+    using F = std::remove_cvref_t<decltype(field)>;
+    if constexpr (owned_only<F>()) v.assign(n_owned_ * field.per_particle(n), field.initial());
+  });
   if (n > 8) throw std::invalid_argument("at most 8 walls");
 }
 
 void ParticleStore::reserve(std::size_t n) {
-  id.reserve(n);
-  species.reserve(n);
-  flags.reserve(n);
-  radius.reserve(n);
-  mass.reserve(n);
-  x.reserve(n);
-  v.reserve(n);
-  w.reserve(n);
-  f.reserve(n);
-  t.reserve(n);
-  x_at_build.reserve(n);
-  image_of.reserve(n);
-  img.reserve(n);
+  for_each_field(*this, [&](const auto& field, auto& v) { v.reserve(n * field.per_particle(n_walls)); });
 }
 
-void ParticleStore::append(std::int64_t gid, int sp, std::uint8_t flag, double rad, double m, const Vec3& pos,
-                           const Vec3& vel, const Vec3& omega, std::int32_t source, const ImageCode& image) {
-  id.push_back(gid);
-  species.push_back(sp);
-  flags.push_back(flag);
-  radius.push_back(rad);
-  mass.push_back(m);
-  x.push_back(pos);
-  v.push_back(vel);
-  w.push_back(omega);
-  f.push_back(Vec3::Zero());
-  t.push_back(Vec3::Zero());
-  x_at_build.push_back(pos);
-  image_of.push_back(source);
-  img.push_back(image);
+std::size_t ParticleStore::append(std::size_t n, bool owned) {
+  if (owned && size() != n_owned_) throw std::logic_error("adding owned particles with ghosts present");
+  const std::size_t first = size();
+  for_each_field(*this, [&](const auto& field, auto& v) {
+    using F = std::remove_cvref_t<decltype(field)>;
+    if (owned || !owned_only<F>()) v.resize(v.size() + n * field.per_particle(n_walls), field.initial());
+  });
+  if (owned) n_owned_ += n;
+  return first;
 }
 
 std::size_t ParticleStore::add_owned(std::int64_t gid, int sp, double rad, double m, const Vec3& pos,
                                      const Vec3& vel, const Vec3& omega, std::uint8_t flag) {
-  if (size() != n_owned_) throw std::logic_error("add_owned with ghosts present");
-  append(gid, sp, flag, rad, m, pos, vel, omega, -1, ImageCode{});
-  wall_history.resize(wall_history.size() + n_walls);
-  wall_touch.push_back(0);
-  return n_owned_++;
+  const std::size_t i = append_owned(1);
+  id[i] = gid;
+  species[i] = sp;
+  flags[i] = flag;
+  radius[i] = rad;
+  mass[i] = m;
+  x[i] = pos;
+  v[i] = vel;
+  w[i] = omega;
+  x_at_build[i] = pos;  // no drift yet, also for a state captured before the first build
+  return i;
 }
 
 std::size_t ParticleStore::add_ghost(std::size_t src, const ImageCode& image) {
-  // Copies first: append() may reallocate the vectors that src's values live in.
-  const std::int64_t gid = id[src];
-  const int sp = species[src];
-  const std::uint8_t fl = flags[src];
-  const double rad = radius[src], m = mass[src];
-  const Vec3 pos = x[src], vel = v[src], omega = w[src];
-  append(gid, sp, fl, rad, m, pos, vel, omega, static_cast<std::int32_t>(src), image);
-  return size() - 1;
+  const std::size_t g = append_ghosts(1);
+  copy_particle<kGhostBuild>(*this, src, *this, g);
+  image_of[g] = static_cast<std::int32_t>(src);
+  img[g] = image;
+  return g;
 }
 
 std::size_t ParticleStore::add_remote_ghost(std::int64_t gid, int sp, std::uint8_t flag, double rad, double m,
                                             const Vec3& pos, const Vec3& vel, const Vec3& omega) {
-  append(gid, sp, flag, rad, m, pos, vel, omega, -1, ImageCode{});
-  return size() - 1;
+  const std::size_t g = append_ghosts(1);
+  id[g] = gid;
+  species[g] = sp;
+  flags[g] = flag;
+  radius[g] = rad;
+  mass[g] = m;
+  x[g] = pos;
+  v[g] = vel;
+  w[g] = omega;
+  return g;
 }
 
 void ParticleStore::clear_ghosts() {
-  const std::size_t n = n_owned_;
-  id.resize(n);
-  species.resize(n);
-  flags.resize(n);
-  radius.resize(n);
-  mass.resize(n);
-  x.resize(n);
-  v.resize(n);
-  w.resize(n);
-  f.resize(n);
-  t.resize(n);
-  x_at_build.resize(n);
-  image_of.resize(n);
-  img.resize(n);
+  for_each_field(*this, [&](const auto& field, auto& v) {
+    using F = std::remove_cvref_t<decltype(field)>;
+    if constexpr (!owned_only<F>()) v.resize(n_owned_);
+  });
 }
 
-template <class T>
-static void apply_perm(std::vector<T>& a, const std::vector<std::size_t>& perm) {
-  std::vector<T> b(perm.size());
-  for (std::size_t k = 0; k < perm.size(); ++k) b[k] = a[perm[k]];
-  a.swap(b);
+void ParticleStore::select_owned(const std::vector<std::size_t>& keep) {
+  for_each_field(*this, [&](const auto& field, auto& a) {
+    using T = typename std::remove_cvref_t<decltype(a)>::value_type;
+    const std::size_t per = field.per_particle(n_walls);
+    std::vector<T> b(keep.size() * per);
+    for (std::size_t k = 0; k < keep.size(); ++k)
+      for (std::size_t q = 0; q < per; ++q) b[k * per + q] = a[keep[k] * per + q];
+    a.swap(b);
+  });
+  n_owned_ = keep.size();
 }
 
 void ParticleStore::permute_owned(const std::vector<std::size_t>& perm) {
   if (size() != n_owned_ || perm.size() != n_owned_) throw std::logic_error("permute_owned: bad state");
-  apply_perm(id, perm);
-  apply_perm(species, perm);
-  apply_perm(flags, perm);
-  apply_perm(radius, perm);
-  apply_perm(mass, perm);
-  apply_perm(x, perm);
-  apply_perm(v, perm);
-  apply_perm(w, perm);
-  apply_perm(f, perm);
-  apply_perm(t, perm);
-  apply_perm(x_at_build, perm);
-  apply_perm(wall_touch, perm);
-  if (n_walls > 0) {
-    std::vector<ContactHistory> wh(wall_history.size());
-    for (std::size_t k = 0; k < perm.size(); ++k)
-      for (int q = 0; q < n_walls; ++q) wh[k * n_walls + q] = wall_history[perm[k] * n_walls + q];
-    wall_history.swap(wh);
-  }
+  select_owned(perm);
 }
 
 void ParticleStore::remove_owned(const std::vector<std::size_t>& sorted_indices) {
@@ -129,36 +110,7 @@ void ParticleStore::remove_owned(const std::vector<std::size_t>& sorted_indices)
     }
     keep.push_back(i);
   }
-  const std::size_t n_old = n_owned_;
-  // Build the shortened arrays by a permutation onto the kept subset.
-  auto shrink = [&](auto& a) {
-    using T = typename std::decay_t<decltype(a)>::value_type;
-    std::vector<T> b(keep.size());
-    for (std::size_t k = 0; k < keep.size(); ++k) b[k] = a[keep[k]];
-    a.swap(b);
-  };
-  shrink(id);
-  shrink(species);
-  shrink(flags);
-  shrink(radius);
-  shrink(mass);
-  shrink(x);
-  shrink(v);
-  shrink(w);
-  shrink(f);
-  shrink(t);
-  shrink(x_at_build);
-  shrink(image_of);
-  shrink(img);
-  shrink(wall_touch);
-  if (n_walls > 0) {
-    std::vector<ContactHistory> wh(keep.size() * n_walls);
-    for (std::size_t k = 0; k < keep.size(); ++k)
-      for (int q = 0; q < n_walls; ++q) wh[k * n_walls + q] = wall_history[keep[k] * n_walls + q];
-    wall_history.swap(wh);
-  }
-  (void)n_old;
-  n_owned_ = keep.size();
+  select_owned(keep);
 }
 
 }  // namespace sid

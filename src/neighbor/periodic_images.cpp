@@ -23,11 +23,7 @@ void PeriodicImages::build(ParticleStore& s, const Domain& d, double range) {
 }
 
 void PeriodicImages::update(ParticleStore& s) const {
-  for (const auto& [g, src] : ghosts_) {
-    s.x[g] = s.x[src];
-    s.v[g] = s.v[src];
-    s.w[g] = s.w[src];
-  }
+  for (const auto& [g, src] : ghosts_) copy_particle<kGhostForward>(s, src, s, g);
 }
 
 }  // namespace sid

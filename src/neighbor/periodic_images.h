@@ -14,7 +14,8 @@ class PeriodicImages {
   // Appends image ghosts to `s`; movers (kinematic particles) get images in every periodic direction
   // because they travel far between rebuilds.
   void build(ParticleStore& s, const Domain& d, double range);
-  // Copies x, v, w of each ghost from its source, in creation order (images of images come after).
+  // Copies the kGhostForward fields (x, v, w) of each ghost from its source, in creation order (images of
+  // images come after).
   void update(ParticleStore& s) const;
   std::size_t size() const { return ghosts_.size(); }
 
