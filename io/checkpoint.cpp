@@ -4,8 +4,12 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <numeric>
+#include <type_traits>
+
+#include "core/particle_fields.h"
 
 namespace sid {
 
@@ -137,16 +141,21 @@ std::string read_string_attr(hid_t obj, const char* name, const std::string& pat
   return s;
 }
 
-std::vector<double> flat(const std::vector<Vec3>& v) {
-  std::vector<double> o(3 * v.size());
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int c = 0; c < 3; ++c) o[3 * i + c] = v[i][c];
-  return o;
-}
-std::vector<Vec3> unflat(const std::vector<double>& o) {
-  std::vector<Vec3> v(o.size() / 3);
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = Vec3(o[3 * i], o[3 * i + 1], o[3 * i + 2]);
-  return v;
+// The HDF5 type of a field scalar (core/particle_fields.h EntryScalars).
+template <class T>
+hid_t h5_type() {
+  if constexpr (std::is_same_v<T, double>)
+    return H5T_NATIVE_DOUBLE;
+  else if constexpr (std::is_same_v<T, std::int64_t>)
+    return H5T_NATIVE_INT64;
+  else if constexpr (std::is_same_v<T, std::int32_t>)
+    return H5T_NATIVE_INT32;
+  else if constexpr (std::is_same_v<T, std::uint8_t>)
+    return H5T_NATIVE_UINT8;
+  else if constexpr (std::is_same_v<T, std::int8_t>)
+    return H5T_NATIVE_INT8;
+  else
+    static_assert(sizeof(T) == 0, "no HDF5 type for this field scalar");
 }
 std::vector<double> flat(const std::vector<ContactHistory>& v) {
   std::vector<double> o(6 * v.size());
@@ -196,25 +205,23 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     H fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
     H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
     H f(need_id(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "creating " + tmp), H5Fclose);
-    const hsize_t n = st.size(), W = static_cast<hsize_t>(st.n_walls);
+    const hsize_t n = st.size();
     hsize_t off = 0, total = 0;
     layout(comm, n, off, total);
     {
       H g(H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-      write_block(g, "id", H5T_NATIVE_INT64, st.id.data(), n, 1, off, total);
-      write_block(g, "species", H5T_NATIVE_INT32, st.species.data(), n, 1, off, total);
-      write_block(g, "flags", H5T_NATIVE_UINT8, st.flags.data(), n, 1, off, total);
-      write_block(g, "radius", H5T_NATIVE_DOUBLE, st.radius.data(), n, 1, off, total);
-      write_block(g, "mass", H5T_NATIVE_DOUBLE, st.mass.data(), n, 1, off, total);
-      const std::pair<const char*, const std::vector<Vec3>*> vecs[] = {
-          {"position", &st.x}, {"velocity", &st.v}, {"omega", &st.w},
-          {"force", &st.f},    {"torque", &st.t},   {"position_at_build", &st.x_build}};
-      for (const auto& [name, v] : vecs)
-        write_block(g, name, H5T_NATIVE_DOUBLE, flat(*v).data(), n, 3, off, total);
-      // {n, 6 per wall}; a run without walls stores one zero block per particle to keep the layout fixed.
-      const std::vector<double> wh = W > 0 ? flat(st.wall_history) : std::vector<double>(6 * n, 0.0);
-      write_block(g, "wall_history", H5T_NATIVE_DOUBLE, wh.data(), n, W > 0 ? 6 * W : 6, off, total);
-      write_block(g, "wall_touch", H5T_NATIVE_UINT8, st.wall_touch.data(), n, 1, off, total);
+      for_each_field_with<kCheckpoint>(st, [&](const auto& field, const auto& v) {
+        using F = std::remove_cvref_t<decltype(field)>;
+        const hsize_t per = field.per_particle(st.n_walls);
+        if (per > 0) {
+          write_block(g, field.name, h5_type<typename F::scalar_type>(), v.data(), n, F::scalars * per, off,
+                      total);
+        } else {  // a per-wall field without walls: one zero entry per particle keeps the layout fixed
+          const std::vector<typename F::scalar_type> zero(F::scalars * n, 0);
+          write_block(g, field.name, h5_type<typename F::scalar_type>(), zero.data(), n, F::scalars, off,
+                      total);
+        }
+      });
     }
     {
       const hsize_t np = st.pairs.size();
@@ -328,21 +335,15 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
   try {
     H g(H5Gopen2(f, "particles", H5P_DEFAULT), H5Gclose);
     if (g < 0) throw CheckpointError(path + ": group particles is missing");
-    st.id = read_all<std::int64_t>(g, "id", H5T_NATIVE_INT64, n, 1, path);
-    st.species = read_all<std::int32_t>(g, "species", H5T_NATIVE_INT32, n, 1, path);
-    st.flags = read_all<std::uint8_t>(g, "flags", H5T_NATIVE_UINT8, n, 1, path);
-    st.radius = read_all<double>(g, "radius", H5T_NATIVE_DOUBLE, n, 1, path);
-    st.mass = read_all<double>(g, "mass", H5T_NATIVE_DOUBLE, n, 1, path);
-    st.x = unflat(read_all<double>(g, "position", H5T_NATIVE_DOUBLE, n, 3, path));
-    st.v = unflat(read_all<double>(g, "velocity", H5T_NATIVE_DOUBLE, n, 3, path));
-    st.w = unflat(read_all<double>(g, "omega", H5T_NATIVE_DOUBLE, n, 3, path));
-    st.f = unflat(read_all<double>(g, "force", H5T_NATIVE_DOUBLE, n, 3, path));
-    st.t = unflat(read_all<double>(g, "torque", H5T_NATIVE_DOUBLE, n, 3, path));
-    st.x_build = unflat(read_all<double>(g, "position_at_build", H5T_NATIVE_DOUBLE, n, 3, path));
-    const hsize_t W = st.n_walls > 0 ? 6 * st.n_walls : 6;
-    const auto wh = read_all<double>(g, "wall_history", H5T_NATIVE_DOUBLE, n, W, path);
-    if (st.n_walls > 0) st.wall_history = unflat_h(wh);
-    st.wall_touch = read_all<std::uint8_t>(g, "wall_touch", H5T_NATIVE_UINT8, n, 1, path);
+    for_each_field_with<kCheckpoint>(st, [&](const auto& field, auto& v) {
+      using F = std::remove_cvref_t<decltype(field)>;
+      const hsize_t per = field.per_particle(st.n_walls);
+      const auto flat = read_all<typename F::scalar_type>(g, field.name, h5_type<typename F::scalar_type>(),
+                                                          n, F::scalars * std::max<hsize_t>(per, 1), path);
+      v.resize(n * per);  // a per-wall field without walls: the zero block is read and dropped
+      if (per > 0 && n > 0)
+        std::memcpy(static_cast<void*>(v.data()), flat.data(), flat.size() * sizeof(flat[0]));
+    });
     {
       const auto np = read_attr<std::uint64_t>(f, "pairs", H5T_NATIVE_UINT64, path);
       H p(H5Gopen2(f, "pairs", H5P_DEFAULT), H5Gclose);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/particle_fields.h"
 #include "core/vec3.h"
 #include "neighbor/neighbor_list.h"
 #include "physics/contact_law.h"
@@ -17,16 +18,9 @@ struct PairRecord {
   bool touched = false;  // touching at the last force pass (HistoryMode::kContact keeps only those)
 };
 
-struct RestartState {
-  // Particles (on capture: this rank's owned ones; on restore: all of them, any order).
-  std::vector<std::int64_t> id;
-  std::vector<std::int32_t> species;
-  std::vector<std::uint8_t> flags;
-  std::vector<double> radius, mass;
-  std::vector<Vec3> x, v, w, f, t, x_build;
-  int n_walls = 0;
-  std::vector<ContactHistory> wall_history;  // [i * n_walls + k]
-  std::vector<std::uint8_t> wall_touch;
+// Particles: the kCheckpoint fields of core/particle_fields.h (on capture: this rank's owned ones; on
+// restore: all of them, any order); the fields that never leave a rank stay empty.
+struct RestartState : ParticleFields {
   // Contacts: every pair history once, every mover-contact history once.
   std::vector<PairRecord> pairs;
   std::vector<PairRecord> movers;
@@ -34,8 +28,6 @@ struct RestartState {
   // Counters.
   std::uint64_t step = 0, rebuilds = 0, lost = 0, movers_removed = 0, stale_springs = 0;
   double time = 0;
-
-  std::size_t size() const { return id.size(); }
 };
 
 }  // namespace sid

@@ -1,6 +1,7 @@
 // Simulation::capture / restore: the engine side of checkpoints (see restart_state.h).
 #include <algorithm>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 
 #include "engine/simulation.h"
@@ -12,21 +13,9 @@ RestartState Simulation::capture() const {
   const ParticleStore& s = store_;
   const std::size_t n = s.n_owned();
   st.n_walls = s.n_walls;
-  for (std::size_t i = 0; i < n; ++i) {
-    st.id.push_back(s.id[i]);
-    st.species.push_back(s.species[i]);
-    st.flags.push_back(s.flags[i]);
-    st.radius.push_back(s.radius[i]);
-    st.mass.push_back(s.mass[i]);
-    st.x.push_back(s.x[i]);
-    st.v.push_back(s.v[i]);
-    st.w.push_back(s.w[i]);
-    st.f.push_back(s.f[i]);
-    st.t.push_back(s.t[i]);
-    st.x_build.push_back(s.x_at_build[i]);
-    for (int k = 0; k < s.n_walls; ++k) st.wall_history.push_back(s.wall_history[i * s.n_walls + k]);
-    st.wall_touch.push_back(s.wall_touch.empty() ? 0 : s.wall_touch[i]);
-  }
+  for_each_field_with<kCheckpoint>(s, [&](const auto& field, const auto& v) {
+    field.of(st).assign(v.begin(), v.begin() + n * field.per_particle(s.n_walls));
+  });
   // Pair histories: each pair once over all ranks, by the rank owning its lower-id grain.
   const NeighborList& nl = nl_;
   for (std::size_t r = 0; r + 1 < nl.row_start.size(); ++r) {
@@ -64,16 +53,19 @@ void Simulation::restore(const RestartState& all) {
     throw std::invalid_argument(m.str());
   }
   if (store_.size() != 0) throw std::logic_error("restore() needs an empty simulation");
-  // 1. This rank's particles at their positions of the last neighbor build.
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (!ex_->owns(all.x_build[i])) continue;
-    store_.add_owned(all.id[i], all.species[i], all.radius[i], all.mass[i], all.x_build[i], all.v[i],
-                     all.w[i], all.flags[i]);
+  // 1. This rank's particles at their positions of the last neighbor build, with what a ghost copy of each
+  // would get (the kGhostBuild fields).
+  for (std::size_t g = 0; g < all.size(); ++g) {
+    if (!ex_->owns(all.x_at_build[g])) continue;
+    const std::size_t i = store_.append_owned(1);
+    copy_particle<kGhostBuild>(all, g, store_, i);
+    store_.x[i] = store_.x_at_build[i] = all.x_at_build[g];
   }
   classify_and_size();
   // 2. Replay the build: same owners, order, ghosts, images, lists and wall candidates as the original.
   rebuild();
-  // 3. Current state of every owned particle and ghost (a ghost is an exact copy of its owner).
+  // 3. Current state: on owned particles every checkpointed field the build did not set from the checkpoint
+  // already (identity fields are set, flags reclassified); on ghosts what their owners forward.
   std::unordered_map<std::int64_t, std::size_t> where;
   where.reserve(all.size() * 2);
   for (std::size_t i = 0; i < all.size(); ++i) where.emplace(all.id[i], i);
@@ -82,16 +74,14 @@ void Simulation::restore(const RestartState& all) {
     const auto it = where.find(s.id[i]);
     if (it == where.end()) throw std::logic_error("restore: a ghost without an owner in the checkpoint");
     const std::size_t g = it->second;
-    s.x[i] = all.x[g];
-    s.v[i] = all.v[g];
-    s.w[i] = all.w[g];
-    if (i < s.n_owned()) {
-      s.f[i] = all.f[g];
-      s.t[i] = all.t[g];
-      for (int k = 0; k < s.n_walls; ++k)
-        s.wall_history[i * s.n_walls + k] = all.wall_history[g * s.n_walls + k];
-      if (!s.wall_touch.empty()) s.wall_touch[i] = all.wall_touch[g];
+    if (i >= s.n_owned()) {
+      copy_particle<kGhostForward>(all, g, s, i);
+      continue;
     }
+    for_each_field_with<kCheckpoint>(s, [&](const auto& field, auto& dst) {
+      if constexpr (!std::remove_cvref_t<decltype(field)>::fixed_between_builds)
+        copy_entries(field.of(all), g, dst, i, field.per_particle(s.n_walls));
+    });
   }
   // 4. Pair histories into the rebuilt list, mover contacts of the grains owned here.
   std::vector<const PairRecord*> sorted;
