@@ -60,15 +60,17 @@ add_library(sid_channel STATIC
 )
 target_link_libraries(sid_channel PUBLIC sid_engine)
 
-# Slab geometry and load balancing along x: pure functions, METIS, no MPI.
+# Slab geometry, load balancing along x, and the halo and migration plans: pure functions, METIS, no MPI.
 find_library(METIS_LIB metis REQUIRED)
 find_path(METIS_INCLUDE metis.h REQUIRED)
 add_library(sid_decomposition STATIC
   decomposition/slab_decomposition.cpp
   decomposition/load_balance.cpp
+  decomposition/halo_plan.cpp
+  decomposition/migration_plan.cpp
 )
 target_include_directories(sid_decomposition PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${METIS_INCLUDE})
-target_link_libraries(sid_decomposition PRIVATE ${METIS_LIB})
+target_link_libraries(sid_decomposition PUBLIC sid_engine PRIVATE ${METIS_LIB})
 
 # File formats and configuration.
 add_library(sid_io STATIC

@@ -4,42 +4,22 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
-#include <set>
 #include <stdexcept>
 #include <string>
+
+#include "core/field_packing.h"
+#include "decomposition/halo_plan.h"
+#include "decomposition/migration_plan.h"
 
 namespace sid {
 
 namespace {
 
-// What travels with a particle: its identity and kinematic state (wall histories follow separately).
-struct ParticleRecord {
-  std::int64_t id;
-  std::int32_t species;
-  std::uint8_t flags, wall_touch, pad[2];
-  double radius, mass, x[3], v[3], w[3];
-};
 struct HistoryRecord {
   PairKey key;
   ContactHistory h;
   std::uint32_t last_pass;  // mover contacts: the last pass that touched (pass numbers agree on all ranks)
 };
-
-ParticleRecord record_of(const ParticleStore& s, std::size_t i) {
-  ParticleRecord r{};
-  r.id = s.id[i];
-  r.species = s.species[i];
-  r.flags = s.flags[i];
-  r.wall_touch = i < s.wall_touch.size() ? s.wall_touch[i] : 0;
-  r.radius = s.radius[i];
-  r.mass = s.mass[i];
-  for (int k = 0; k < 3; ++k) {
-    r.x[k] = s.x[i][k];
-    r.v[k] = s.v[i][k];
-    r.w[k] = s.w[i][k];
-  }
-  return r;
-}
 
 template <class T>
 std::vector<T> exchange_with(MPI_Comm comm, int peer_send, const std::vector<T>& out, int peer_recv,
@@ -81,7 +61,8 @@ namespace {
 // Sends out[r] to every rank r and returns what arrived, concatenated in rank order (rank order makes the
 // arrival order independent of timing).
 template <class T>
-std::vector<T> all_to_all(MPI_Comm comm, int size, const std::vector<std::vector<T>>& out) {
+std::vector<T> all_to_all(MPI_Comm comm, int size, const std::vector<std::vector<T>>& out,
+                          std::vector<int>* bytes_from = nullptr) {
   std::vector<int> sc(size), rc(size), sd(size, 0), rd(size, 0);
   for (int r = 0; r < size; ++r) sc[r] = static_cast<int>(out[r].size() * sizeof(T));
   MPI_Alltoall(sc.data(), 1, MPI_INT, rc.data(), 1, MPI_INT, comm);
@@ -94,27 +75,44 @@ std::vector<T> all_to_all(MPI_Comm comm, int size, const std::vector<std::vector
   for (int r = 1; r < size; ++r) rd[r] = rd[r - 1] + rc[r - 1];
   std::vector<T> in((rd[size - 1] + rc[size - 1]) / sizeof(T));
   MPI_Alltoallv(send.data(), sc.data(), sd.data(), MPI_BYTE, in.data(), rc.data(), rd.data(), MPI_BYTE, comm);
+  if (bytes_from) *bytes_from = rc;
   return in;
+}
+
+using Bytes = std::vector<std::byte>;
+
+// The Bit fields (core/particle_fields.h) of particles idx as one message.
+template <unsigned Bit>
+Bytes pack(const ParticleStore& s, const std::vector<std::int32_t>& idx) {
+  Bytes b(packed_bytes_per_particle<Bit>(s.n_walls) * idx.size());
+  pack_fields<Bit>(s, idx.data(), idx.size(), b.data());
+  return b;
+}
+
+// Appends the particles of a message made by pack<Bit>, as owned particles or as ghosts; returns the first.
+template <unsigned Bit>
+std::size_t append_from(ParticleStore& s, const std::byte* in, std::size_t bytes, bool owned) {
+  const std::size_t n = bytes / packed_bytes_per_particle<Bit>(s.n_walls);
+  const std::size_t first = owned ? s.append_owned(n) : s.append_ghosts(n);
+  unpack_fields<Bit>(s, in, first, n);
+  return first;
 }
 }  // namespace
 
 void MpiSlabExchange::migrate(ParticleStore& s, SavedHistories& saved, MoverHistories& movers) {
   if (s.n_ghost() != 0) throw std::logic_error("migrate with ghosts present");
-  // Any destination is allowed: after a rebalance a particle may belong several slabs away.
-  std::vector<std::vector<ParticleRecord>> out(size_);
-  std::vector<std::vector<ContactHistory>> out_walls(size_);
+  if (s.n_walls != n_walls_) throw std::logic_error("migrate: the store and the exchange count walls apart");
+  const MigrationPlan plan = plan_migration(s, slabs_, rank_);
+  std::vector<Bytes> out(size_);
   std::vector<std::vector<HistoryRecord>> out_hist(size_), out_mhist(size_);
   std::map<std::int64_t, int> leaving;       // id -> destination
   std::map<std::int64_t, int> leaving_free;  // the same without movers: mover histories follow the free side
-  std::vector<std::size_t> gone;
-  for (std::size_t i = 0; i < s.n_owned(); ++i) {
-    const int dest = slabs_.owner(s.x[i][0]);
-    if (dest == rank_) continue;
-    if (!s.mover(i)) leaving_free[s.id[i]] = dest;
-    out[dest].push_back(record_of(s, i));
-    for (int q = 0; q < n_walls_; ++q) out_walls[dest].push_back(s.wall_history[i * n_walls_ + q]);
-    leaving[s.id[i]] = dest;
-    gone.push_back(i);
+  for (int dest = 0; dest < size_; ++dest) {
+    out[dest] = pack<kMigrate>(s, plan.to[dest]);
+    for (const std::int32_t i : plan.to[dest]) {
+      if (!s.mover(i)) leaving_free[s.id[i]] = dest;
+      leaving[s.id[i]] = dest;
+    }
   }
   // Every history that involves a leaving particle travels with it (to both destinations if both leave).
   auto route = [](const PairKey& key, const ContactHistory& h, std::uint32_t last_pass,
@@ -137,18 +135,13 @@ void MpiSlabExchange::migrate(ParticleStore& s, SavedHistories& saved, MoverHist
       }
     }
   }
-  s.remove_owned(gone);
-  const std::vector<ParticleRecord> in = all_to_all(comm_, size_, out);
-  const std::vector<ContactHistory> in_walls = all_to_all(comm_, size_, out_walls);
+  s.remove_owned(plan.leaving);
+  std::vector<int> bytes_from;
+  const Bytes in = all_to_all(comm_, size_, out, &bytes_from);
   const std::vector<HistoryRecord> in_hist = all_to_all(comm_, size_, out_hist);
   const std::vector<HistoryRecord> in_mhist = all_to_all(comm_, size_, out_mhist);
-  for (std::size_t k = 0; k < in.size(); ++k) {
-    const ParticleRecord& r = in[k];
-    const std::size_t i = s.add_owned(r.id, r.species, r.radius, r.mass, Vec3(r.x[0], r.x[1], r.x[2]),
-                                      Vec3(r.v[0], r.v[1], r.v[2]), Vec3(r.w[0], r.w[1], r.w[2]), r.flags);
-    s.wall_touch[i] = r.wall_touch;
-    for (int q = 0; q < n_walls_; ++q) s.wall_history[i * n_walls_ + q] = in_walls[k * n_walls_ + q];
-  }
+  for (std::size_t r = 0, at = 0; r < bytes_from.size(); at += bytes_from[r++])
+    append_from<kMigrate>(s, in.data() + at, bytes_from[r], true);
   // Copies of a contact held by two ranks are identical, so duplicates are simply dropped.
   for (const HistoryRecord& hr : in_hist) saved.emplace_back(hr.key, hr.h);
   for (const HistoryRecord& hr : in_mhist)
@@ -194,89 +187,44 @@ void MpiSlabExchange::maybe_rebalance(const ParticleStore& s, std::uint64_t step
 }
 
 void MpiSlabExchange::build_halo(ParticleStore& s, double range) {
-  send_left_.clear();
-  send_right_.clear();
-  const double lo = slabs_.lo(rank_), hi = slabs_.hi(rank_);
-  std::vector<ParticleRecord> out_l, out_r, mine_movers;
-  for (std::size_t i = 0; i < s.n_owned(); ++i) {
-    if (s.mover(i)) {
-      mine_movers.push_back(record_of(s, i));
-      continue;
-    }
-    if (left_ >= 0 && s.x[i][0] < lo + range) {
-      send_left_.push_back(static_cast<std::int32_t>(i));
-      out_l.push_back(record_of(s, i));
-    }
-    if (right_ >= 0 && s.x[i][0] >= hi - range) {
-      send_right_.push_back(static_cast<std::int32_t>(i));
-      out_r.push_back(record_of(s, i));
-    }
-  }
-  const std::vector<ParticleRecord> from_right = exchange_with(comm_, left_, out_l, right_, 70);
-  const std::vector<ParticleRecord> from_left = exchange_with(comm_, right_, out_r, left_, 80);
-  auto add = [&](const ParticleRecord& r) {
-    s.add_remote_ghost(r.id, r.species, r.flags, r.radius, r.mass, Vec3(r.x[0], r.x[1], r.x[2]),
-                       Vec3(r.v[0], r.v[1], r.v[2]), Vec3(r.w[0], r.w[1], r.w[2]));
-  };
-  first_ghost_left_ = s.size();
-  for (const auto& r : from_left) add(r);
-  ghosts_from_left_ = from_left.size();
-  first_ghost_right_ = s.size();
-  for (const auto& r : from_right) add(r);
-  ghosts_from_right_ = from_right.size();
+  plan_ = plan_halo(s, slabs_.lo(rank_), slabs_.hi(rank_), range, left_ >= 0, right_ >= 0);
+  const Bytes from_right = exchange_with(comm_, left_, pack<kGhostBuild>(s, plan_.to_left), right_, 70);
+  const Bytes from_left = exchange_with(comm_, right_, pack<kGhostBuild>(s, plan_.to_right), left_, 80);
+  first_ghost_left_ = append_from<kGhostBuild>(s, from_left.data(), from_left.size(), false);
+  ghosts_from_left_ = s.size() - first_ghost_left_;
+  first_ghost_right_ = append_from<kGhostBuild>(s, from_right.data(), from_right.size(), false);
+  ghosts_from_right_ = s.size() - first_ghost_right_;
   // Every rank keeps a copy of every mover: they are few and cross slab faces between rebuilds.
-  int n_mine = static_cast<int>(mine_movers.size() * sizeof(ParticleRecord));
+  const Bytes mine = pack<kGhostBuild>(s, plan_.movers);
+  const int n_mine = static_cast<int>(mine.size());
   std::vector<int> counts(size_), displs(size_, 0);
   MPI_Allgather(&n_mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
   for (int r = 1; r < size_; ++r) displs[r] = displs[r - 1] + counts[r - 1];
-  std::vector<ParticleRecord> all((displs[size_ - 1] + counts[size_ - 1]) / sizeof(ParticleRecord));
-  MPI_Allgatherv(mine_movers.data(), n_mine, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE,
-                 comm_);
+  Bytes all(displs[size_ - 1] + counts[size_ - 1]);
+  MPI_Allgatherv(mine.data(), n_mine, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, comm_);
   mover_ghosts_.clear();
-  const std::size_t mine_begin = displs[rank_] / sizeof(ParticleRecord);
-  const std::size_t mine_end = mine_begin + mine_movers.size();
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    if (k >= mine_begin && k < mine_end) continue;
-    mover_ghosts_.push_back(static_cast<std::int32_t>(s.size()));
-    add(all[k]);
+  for (int r = 0; r < size_; ++r) {
+    if (r == rank_) continue;
+    const std::size_t first = append_from<kGhostBuild>(s, all.data() + displs[r], counts[r], false);
+    for (std::size_t g = first; g < s.size(); ++g) mover_ghosts_.push_back(static_cast<std::int32_t>(g));
   }
 }
 
+void MpiSlabExchange::forward_to(ParticleStore& s, const std::vector<std::int32_t>& send, int to, int from,
+                                 std::size_t first, std::size_t n, int tag) {
+  sbuf_.resize(send.size() * kForwardBytesPerGhost);
+  pack_fields<kGhostForward>(s, send.data(), send.size(), sbuf_.data());
+  rbuf_.resize(n * kForwardBytesPerGhost);
+  MPI_Sendrecv(sbuf_.data(), static_cast<int>(sbuf_.size()), MPI_BYTE, to < 0 ? MPI_PROC_NULL : to, tag,
+               rbuf_.data(), static_cast<int>(rbuf_.size()), MPI_BYTE, from < 0 ? MPI_PROC_NULL : from, tag,
+               comm_, MPI_STATUS_IGNORE);
+  unpack_fields<kGhostForward>(s, rbuf_.data(), first, n);
+}
+
 void MpiSlabExchange::forward(ParticleStore& s, double dt) {
-  auto pack = [&](const std::vector<std::int32_t>& idx) {
-    sbuf_.resize(idx.size() * 9);
-    for (std::size_t k = 0; k < idx.size(); ++k) {
-      const std::size_t i = idx[k];
-      for (int c = 0; c < 3; ++c) {
-        sbuf_[9 * k + c] = s.x[i][c];
-        sbuf_[9 * k + 3 + c] = s.v[i][c];
-        sbuf_[9 * k + 6 + c] = s.w[i][c];
-      }
-    }
-  };
-  auto unpack = [&](std::size_t first, std::size_t n) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t g = first + k;
-      for (int c = 0; c < 3; ++c) {
-        s.x[g][c] = rbuf_[9 * k + c];
-        s.v[g][c] = rbuf_[9 * k + 3 + c];
-        s.w[g][c] = rbuf_[9 * k + 6 + c];
-      }
-    }
-  };
-  // To the left neighbor (it receives them as its right ghosts), from the right neighbor.
-  pack(send_left_);
-  rbuf_.resize(ghosts_from_right_ * 9);
-  MPI_Sendrecv(sbuf_.data(), static_cast<int>(sbuf_.size()), MPI_DOUBLE, left_ < 0 ? MPI_PROC_NULL : left_,
-               90, rbuf_.data(), static_cast<int>(rbuf_.size()), MPI_DOUBLE,
-               right_ < 0 ? MPI_PROC_NULL : right_, 90, comm_, MPI_STATUS_IGNORE);
-  unpack(first_ghost_right_, ghosts_from_right_);
-  pack(send_right_);
-  rbuf_.resize(ghosts_from_left_ * 9);
-  MPI_Sendrecv(sbuf_.data(), static_cast<int>(sbuf_.size()), MPI_DOUBLE, right_ < 0 ? MPI_PROC_NULL : right_,
-               91, rbuf_.data(), static_cast<int>(rbuf_.size()), MPI_DOUBLE,
-               left_ < 0 ? MPI_PROC_NULL : left_, 91, comm_, MPI_STATUS_IGNORE);
-  unpack(first_ghost_left_, ghosts_from_left_);
+  // To the left neighbor (it receives them as its right ghosts), from the right neighbor; then the reverse.
+  forward_to(s, plan_.to_left, left_, right_, first_ghost_right_, ghosts_from_right_, 90);
+  forward_to(s, plan_.to_right, right_, left_, first_ghost_left_, ghosts_from_left_, 91);
   // Mover copies drift exactly as their owners do (their force is zero, so v and omega never change).
   for (const std::int32_t g : mover_ghosts_) s.x[g] += dt * s.v[g];
 }

@@ -3,11 +3,13 @@
 // allgather of the (few) kinematic movers per rebuild, allreduce for global decisions.
 #include <mpi.h>
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "decomposition/domain_exchange.h"
+#include "decomposition/halo_plan.h"
 #include "decomposition/load_balance.h"
 #include "decomposition/mpi_communicator.h"
 #include "decomposition/slab_decomposition.h"
@@ -32,8 +34,8 @@ class MpiSlabExchange final : public DomainExchange {
   void set_policy(const RebalancePolicy& p) { policy_ = p; }
   const std::vector<std::string>& balance_log() const override { return log_; }
   double imbalance() const override { return imbalance_; }
-  // Halo ghosts received from the two neighbor slabs at the last rebuild (each refreshed every step with
-  // 9 doubles = 72 bytes).
+  // Halo ghosts received from the two neighbor slabs at the last rebuild (each refreshed every step with its
+  // kGhostForward fields, kForwardBytesPerGhost bytes).
   std::size_t halo_ghosts() const override { return ghosts_from_left_ + ghosts_from_right_; }
   std::vector<double> slab_faces() const override;
   const SlabDecomposition& slabs() const { return slabs_; }
@@ -45,10 +47,14 @@ class MpiSlabExchange final : public DomainExchange {
   SlabDecomposition slabs_;
   int n_walls_ = 0;
   int left_ = -1, right_ = -1;
-  std::vector<std::int32_t> send_left_, send_right_;  // owned particles imaged on the neighbors
+  // One halo exchange per step: the plan's list to `to`, the ghosts [first, first + n) from `from`.
+  void forward_to(ParticleStore& s, const std::vector<std::int32_t>& send, int to, int from,
+                  std::size_t first, std::size_t n, int tag);
+
+  HaloPlan plan_;  // of the last rebuild: owned particles imaged on the neighbors, owned movers
   std::size_t ghosts_from_left_ = 0, ghosts_from_right_ = 0, first_ghost_left_ = 0, first_ghost_right_ = 0;
   std::vector<std::int32_t> mover_ghosts_;
-  std::vector<double> sbuf_, rbuf_;
+  std::vector<std::byte> sbuf_, rbuf_;
   RebalancePolicy policy_;
   int rebuilds_since_ = 0;
   double imbalance_ = 1.0, imbalance_after_last_ = 1.0;

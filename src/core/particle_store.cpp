@@ -59,20 +59,6 @@ std::size_t ParticleStore::add_ghost(std::size_t src, const ImageCode& image) {
   return g;
 }
 
-std::size_t ParticleStore::add_remote_ghost(std::int64_t gid, int sp, std::uint8_t flag, double rad, double m,
-                                            const Vec3& pos, const Vec3& vel, const Vec3& omega) {
-  const std::size_t g = append_ghosts(1);
-  id[g] = gid;
-  species[g] = sp;
-  flags[g] = flag;
-  radius[g] = rad;
-  mass[g] = m;
-  x[g] = pos;
-  v[g] = vel;
-  w[g] = omega;
-  return g;
-}
-
 void ParticleStore::clear_ghosts() {
   for_each_field(*this, [&](const auto& field, auto& v) {
     using F = std::remove_cvref_t<decltype(field)>;

@@ -28,9 +28,6 @@ class ParticleStore : public ParticleFields {
                         const Vec3& omega, std::uint8_t flag = 0);
   // Ghosts copy the kGhostBuild fields of their source; forces on them are never used.
   std::size_t add_ghost(std::size_t src, const ImageCode& image);
-  // A ghost received from another rank (no local source; img 0).
-  std::size_t add_remote_ghost(std::int64_t gid, int sp, std::uint8_t flag, double rad, double m,
-                               const Vec3& pos, const Vec3& vel, const Vec3& omega);
   // Appends n particles with every field at its declared initial value and returns the first index:
   // owned ones (before any ghost exists) or ghosts. The caller fills them, e.g. from a message.
   std::size_t append_owned(std::size_t n) { return append(n, true); }
