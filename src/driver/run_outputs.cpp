@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/field_packing.h"
 #include "io/checkpoint.h"
 #include "io/h5md_snapshot.h"
 #include "io/liggghts_dump.h"
@@ -142,7 +143,7 @@ void write_run_summary(const fs::path& dir, const RunConfig& cfg, const std::str
       {"slab_faces_x_m", ex.slab_faces()},  // rank r owns [faces[r], faces[r + 1])
       {"halo_ghosts_total", halo},
       {"halo_ghosts_max_per_rank", halo_max},
-      {"halo_bytes_per_step_max_per_rank", 72.0 * halo_max},
+      {"halo_bytes_per_step_max_per_rank", static_cast<double>(kForwardBytesPerGhost) * halo_max},
       {"steps", c.step},
       {"timestep_s", cfg.sim.dt},
       {"simulated_time_s", c.time},
