@@ -230,10 +230,11 @@ void MpiSlabExchange::forward(ParticleStore& s, double dt) {
 }
 
 std::unique_ptr<MpiSlabExchange> MpiSlabExchange::channel(MPI_Comm comm, const Domain& d, double range,
-                                                          int n_walls, const RebalancePolicy& policy) {
+                                                          int n_walls, const RebalancePolicy& policy,
+                                                          double column_width) {
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
-  const SlabGeometry geo{d.lo[0], d.hi[0], range, range, d.periodic[0]};
+  const SlabGeometry geo{d.lo[0], d.hi[0], column_width > 0 ? column_width : range, range, d.periodic[0]};
   auto ex = std::make_unique<MpiSlabExchange>(comm, SlabDecomposition::uniform(geo, ranks), n_walls);
   ex->set_policy(policy);
   return ex;

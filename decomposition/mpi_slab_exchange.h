@@ -19,10 +19,11 @@ namespace sid {
 class MpiSlabExchange final : public DomainExchange {
  public:
   MpiSlabExchange(MPI_Comm comm, SlabDecomposition slabs, int n_walls);
-  // The channel cut into one slab per rank along x, faces snapped to columns one interaction range (pair
-  // cutoff + skin) wide, rebalanced by `policy`. Throws std::invalid_argument when the channel is too short.
+  // The channel cut into one slab per rank along x, faces snapped to columns `column_width` wide (the sensor
+  // grid's; 0: one interaction range, pair cutoff + skin), each slab at least `range` thick, rebalanced by
+  // `policy`. Throws std::invalid_argument when the channel is too short.
   static std::unique_ptr<MpiSlabExchange> channel(MPI_Comm comm, const Domain& d, double range, int n_walls,
-                                                  const RebalancePolicy& policy);
+                                                  const RebalancePolicy& policy, double column_width = 0);
 
   Communicator& comm() override { return mpi_; }
   bool owns(const Vec3& x) const override { return slabs_.owner(x[0]) == rank_; }

@@ -272,7 +272,15 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     attr(f, "stale_springs", H5T_NATIVE_UINT64, st.stale_springs);
     string_attr(f, "config", meta.config_text);
     string_attr(f, "rng_state", meta.rng_state);
-    string_attr(f, "extra", meta.extra_json);
+    // The command's state (a runner with its stages: detectors of a sensor grid can be megabytes) as a
+    // checksummed dataset; attributes are limited to 64 kB. Rank 0's text: only it holds the detectors.
+    std::string extra = meta.extra_json;
+    unsigned long long n_extra = extra.size();
+    MPI_Bcast(&n_extra, 1, MPI_UNSIGNED_LONG_LONG, 0, comm);
+    extra.resize(n_extra);
+    MPI_Bcast(extra.data(), static_cast<int>(n_extra), MPI_CHAR, 0, comm);
+    attr(f, "extra_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(n_extra));
+    write_block(f, "extra", H5T_NATIVE_CHAR, extra.data(), rank == 0 ? n_extra : 0, 1, 0, n_extra);
     // Everything above is on disk before `complete` exists: a file without it was cut short.
     need(H5Fflush(f, H5F_SCOPE_GLOBAL), "flushing " + tmp);
     attr(f, "complete", H5T_NATIVE_INT, 1);
@@ -371,7 +379,13 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
     if (meta) {
       meta->config_text = read_string_attr(f, "config", path);
       meta->rng_state = read_string_attr(f, "rng_state", path);
-      meta->extra_json = read_string_attr(f, "extra", path);
+      if (H5Aexists(f, "extra_bytes") > 0) {  // since the runner state: a dataset
+        const auto n = read_attr<std::uint64_t>(f, "extra_bytes", H5T_NATIVE_UINT64, path);
+        const auto bytes = read_all<char>(f, "extra", H5T_NATIVE_CHAR, n, 1, path);
+        meta->extra_json.assign(bytes.begin(), bytes.end());
+      } else {
+        meta->extra_json = read_string_attr(f, "extra", path);
+      }
     }
   } catch (const CheckpointError& e) {
     error = e.what();

@@ -108,7 +108,7 @@ const std::vector<SchemaEntry>& config_schema() {
       {"sensors", "membership", "string", "-", "whole",
        "whole: a grain counts only if wholly inside a sensor (the authors'); centre: by its centre"},
       {"sensors", "every", "integer", "-", "from the physics",
-       "steps between samples; default: 10 samples while the front crosses one sensor"},
+       "steps between samples; automatic: 10 samples while the front crosses one sensor"},
       {"sensors", "peak_threshold", "float", "-", "100 at v0 >= 10 m/s, else 10",
        "the authors' peak detector: (peak - F0) / F0 above this"},
       {"sensors", "smoothing", "integer", "-", "5",

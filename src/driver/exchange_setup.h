@@ -21,8 +21,10 @@ inline std::unique_ptr<DomainExchange> make_exchange(MPI_Comm comm, const RunCon
                                      ? RebalancePolicy{cfg.rebalance_every, cfg.rebalance_imbalance}
                                      : RebalancePolicy{0, 0.0};
   try {
+    // With a sensor grid the slab columns are its columns: a sensor is whole on one rank.
+    const double columns = cfg.sensors ? sensor_pitch(*cfg.sensors, cfg.species.front().radius) : 0.0;
     return MpiSlabExchange::channel(comm, d, 2.0 * r_max + cfg.sim.skin,
-                                    static_cast<int>(cfg.sim.walls.size()), policy);
+                                    static_cast<int>(cfg.sim.walls.size()), policy, columns);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(std::string("cannot split the domain over ") + std::to_string(ranks) +
                       " ranks: " + e.what());

@@ -15,7 +15,7 @@ SensorReducer::SensorReducer(const Simulation& sim, const SensorSettings& set, d
     : set_(set), base_r_(base_radius), q_(quanta) {
   const Domain& d = sim.settings().domain;
   width_ = d.length(1);
-  const double pitch = set.pitch > 0 ? set.pitch : 4.0 * base_radius;
+  const double pitch = sensor_pitch(set, base_radius);
   // The grain line: surface cells of 8 R (the authors' 1 cm at R = 1.25 mm), their tops reduced over ranks.
   Communicator& cm = sim.exchange().comm();
   if (std::isnan(grain_line)) {

@@ -26,4 +26,9 @@ struct SensorSettings {
   double cp_range[2] = {78, 158};  // ... of the c_p fit (bins 20..40)
 };
 
+// The sensor size: the given pitch, or 4 R of the base grain (the authors' 5 mm at R = 1.25 mm).
+inline double sensor_pitch(const SensorSettings& s, double base_radius) {
+  return s.pitch > 0 ? s.pitch : 4.0 * base_radius;
+}
+
 }  // namespace sid

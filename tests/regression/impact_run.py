@@ -74,6 +74,16 @@ c, err = imp["front_speed_m_per_s"], imp["front_speed_stderr_m_per_s"]
 check("DSW front speed within 10 % of v0", abs(c - V0) < 0.1 * V0 and err < 0.03 * c,
       f"(c_front {c:.3f} +- {err:.3f} m/s, v0 {V0})")
 
+sens = s["sensors"]
+cps = [r["c_p"]["speed_m_per_s"] for r in sens["per_row"] if r["c_p"]["points"] >= 3]
+check("sensor grid: the authors' peak detector gives c_p within 10 % of v0 in every depth row",
+      len(cps) == sens["rows"] and all(abs(c - V0) < 0.1 * V0 for c in cps),
+      f"({sens['columns']} x {sens['rows']} sensors, every {sens['sample_every_steps']} steps; c_p per row "
+      f"{', '.join(f'{c:.2f}' for c in cps)} m/s)")
+cw = sens["c_w_over_rows"]["mean"]
+check("... and the blast-loading zone's c_w faster than the DSW (the paper: c_w > c_p)", cw > max(cps),
+      f"(c_w {cw:.2f} m/s)")
+
 # SIGTERM mid-run, then resume: the same end state.
 impact_config("stopped")
 proc = subprocess.Popen([SID, "run", "stopped.toml"], env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -89,7 +99,7 @@ if proc.returncode == 75:
     r = json.load(open("stopped/summary.json"))
     check("... resumed: bit for bit the straight run",
           filecmp.cmp("straight/final.dump", "stopped/final.dump", shallow=False) and
-          r["impact"]["front_time_s_x_m"] == imp["front_time_s_x_m"])
+          r["impact"]["front_time_s_x_m"] == imp["front_time_s_x_m"] and r["sensors"] == sens)
     p = sid("run", "--resume", "stopped", "-q", check_rc=False)
     check("... resuming an ended impact run is refused", p.returncode == 2 and "already ended" in p.stderr,
           p.stderr.strip()[:120])
@@ -99,6 +109,7 @@ impact_config("np2")
 sid("run", "np2.toml", "-q", ranks=2)
 check("2 ranks: final state bit for bit the 1-rank run",
       filecmp.cmp("straight/final.dump", "np2/final.dump", shallow=False))
-check("2 ranks: the same front record", json.load(open("np2/summary.json"))["impact"] == imp)
+n2 = json.load(open("np2/summary.json"))
+check("2 ranks: the same front record and sensor results", n2["impact"] == imp and n2["sensors"] == sens)
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
