@@ -121,6 +121,7 @@ add_library(sid_parallel STATIC
   io/parallel_output.cpp
   io/h5md_snapshot.cpp
   io/checkpoint.cpp
+  io/sensors_file.cpp
 )
 target_include_directories(sid_parallel PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(sid_parallel PUBLIC sid_decomposition sid_io sid_engine MPI::MPI_CXX ${HDF5_C_LIBRARIES})

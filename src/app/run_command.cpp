@@ -15,6 +15,7 @@
 #include "engine/stop_signal.h"
 #include "engine/timed_stage.h"
 #include "io/liggghts_export.h"
+#include "io/sensors_file.h"
 
 namespace sid {
 
@@ -119,7 +120,11 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     stop_signals.release();
     const std::string final_checkpoint = outputs.finish(runner);
     nlohmann::json results = nlohmann::json::object();
-    if (const auto* impact = dynamic_cast<const ImpactStage*>(stage.get())) results = impact_summary(*impact);
+    if (const auto* impact = dynamic_cast<const ImpactStage*>(stage.get())) {
+      results = impact_summary(*impact);
+      if (impact->sensors() && root)
+        write_sensors_file((out / "sensors.h5").string(), *impact->sensors(), cfg.impact->v0);
+    }
     write_run_summary(out, cfg, config_path, sim, *exchange, runner, n0, start.checkpoint, final_checkpoint,
                       results);
     if (!quiet) {
