@@ -4,7 +4,6 @@
 // neighboring slabs, and the per-step refresh of those ghosts. decomposition/mpi_slab_exchange implements
 // it with MPI, SerialExchange (below) for one rank, so callers never test for "no exchange".
 #include <cstdint>
-#include <map>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -14,11 +13,12 @@
 #include "core/particle_store.h"
 #include "decomposition/communicator.h"
 #include "neighbor/neighbor_list.h"
+#include "physics/mover_history_table.h"
 
 namespace sid {
 
 using SavedHistories = std::vector<std::pair<PairKey, ContactHistory>>;  // sorted by key
-using MoverHistories = std::map<PairKey, TrackedHistory>;
+using MoverHistories = MoverHistoryTable;
 
 class DomainExchange {
  public:

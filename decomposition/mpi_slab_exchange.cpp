@@ -127,15 +127,10 @@ void MpiSlabExchange::migrate(ParticleStore& s, SavedHistories& saved, MoverHist
   if (!leaving.empty()) {
     for (const auto& [key, h] : saved) route(key, h, 0, leaving, out_hist);
     // A mover's contact history lives with the free particle it touches, never with the mover.
-    for (auto it = movers.begin(); it != movers.end();) {
-      const bool moves = leaving_free.count(it->first.lo) || leaving_free.count(it->first.hi);
-      if (moves) {
-        route(it->first, it->second.h, it->second.last_pass, leaving_free, out_mhist);
-        it = movers.erase(it);
-      } else {
-        ++it;
-      }
-    }
+    const auto moves = [&](const PairKey& k) { return leaving_free.count(k.lo) || leaving_free.count(k.hi); };
+    for (const auto& [key, th] : movers)
+      if (moves(key)) route(key, th.h, th.last_pass, leaving_free, out_mhist);
+    movers.erase_if([&](const MoverHistories::Entry& e) { return moves(e.first); });
   }
   s.remove_owned(gone);
   const std::vector<ParticleRecord> in = all_to_all(comm_, size_, out);
@@ -151,8 +146,10 @@ void MpiSlabExchange::migrate(ParticleStore& s, SavedHistories& saved, MoverHist
   }
   // Copies of a contact held by two ranks are identical, so duplicates are simply dropped.
   for (const HistoryRecord& hr : in_hist) saved.emplace_back(hr.key, hr.h);
-  for (const HistoryRecord& hr : in_mhist)
-    movers.insert_or_assign(hr.key, TrackedHistory{hr.h, hr.last_pass});
+  std::vector<MoverHistories::Entry> arrived;
+  arrived.reserve(in_mhist.size());
+  for (const HistoryRecord& hr : in_mhist) arrived.emplace_back(hr.key, TrackedHistory{hr.h, hr.last_pass});
+  movers.insert_or_assign(std::move(arrived));
   std::sort(saved.begin(), saved.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   saved.erase(std::unique(saved.begin(), saved.end(),
                           [](const auto& a, const auto& b) { return a.first == b.first; }),

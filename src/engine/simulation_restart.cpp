@@ -110,11 +110,12 @@ void Simulation::restore(const RestartState& all) {
   std::unordered_map<std::int64_t, bool> owned_free;
   for (std::size_t i = 0; i < s.n_owned(); ++i)
     if (!s.frozen(i)) owned_free.emplace(s.id[i], true);
-  auto& mh = movers_.histories();
-  mh.clear();
+  std::vector<MoverHistoryTable::Entry> mine;
   for (const PairRecord& m : all.movers)
     if (owned_free.count(m.key.lo) || owned_free.count(m.key.hi))
-      mh.emplace(m.key, TrackedHistory{m.h, m.touched ? nl_.pass : 0});
+      mine.emplace_back(m.key, TrackedHistory{m.h, m.touched ? nl_.pass : 0});
+  movers_.histories().clear();
+  movers_.histories().emplace(std::move(mine));
   movers_.skip_next_prune();  // the checkpointed run pruned after this build already
   // 5. Counters (rebuild() above counted one build too many).
   c_.step = all.step;

@@ -136,7 +136,9 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
   const HistoryMode mode = mt.interaction().history;
   const std::uint32_t pass = nl.pass;  // the pair pass of this force pass numbers it
   ContactOutput out;
-  for (std::int32_t m : movers_) {
+  for (std::size_t u = 0; u < movers_.size(); ++u) {
+    const std::int32_t m = movers_[u];
+    if (u == 0 || s.id[movers_[u - 1]] != s.id[m]) history_.open_group();  // keys of another mover from here
     const auto c = g.coords(image_position(s, m, d));
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
@@ -151,13 +153,13 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
             const std::size_t i = mb ? m : b, j = mb ? b : m;
             // Keyed by ids alone: at most one image of the mover can touch the grain.
             const PairKey key{s.id[i], s.id[j]};
-            auto it = history_.find(key);
+            TrackedHistory* const held = history_.find(key);  // also a write of this pass by another image
             ContactHistory h;
             bool stale = false;
-            if (it != history_.end()) {
-              stale = it->second.last_pass + 1 != pass && !it->second.h.empty();
+            if (held) {
+              stale = held->last_pass + 1 != pass && !held->h.empty();
               // kContact: a contact not touching at the previous pass starts afresh
-              if (mode == HistoryMode::kLiggghts || it->second.last_pass + 1 == pass) h = it->second.h;
+              if (mode == HistoryMode::kLiggghts || held->last_pass + 1 == pass) h = held->h;
             }
             if (canonical_contact(s, i, j, d, mt, dt, update, h, out)) {
               st.stale_springs += stale;
@@ -170,7 +172,10 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
                 s.t[b] += out.torque_i;
               }
               ++st.contacts;
-              history_[key] = TrackedHistory{h, pass};
+              if (held)
+                *held = TrackedHistory{h, pass};
+              else
+                history_.add(key, TrackedHistory{h, pass});
               if constexpr (Sink::kRecords)
                 sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
                           branch_of(s, i, j, d), out.normal_force, out.overlap});
@@ -178,10 +183,11 @@ void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Doma
           }
         }
   }
+  history_.merge_pending();
   // Movers are not in the Verlet list, so the list's lifetime rule is applied here: at the first pass after
   // a build (whose positions are the build's) only contacts touching now keep their springs.
   if (prune_at_next_pass_) {
-    std::erase_if(history_, [&](const auto& e) { return e.second.last_pass != pass; });
+    history_.erase_if([&](const MoverHistoryTable::Entry& e) { return e.second.last_pass != pass; });
     prune_at_next_pass_ = false;
   }
 }

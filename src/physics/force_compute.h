@@ -2,13 +2,13 @@
 // Force passes over a ParticleStore: pairs (Verlet list), movers, walls, gravity, freeze.
 // Pure computation on local data; knows nothing about ranks.
 #include <functional>
-#include <map>
 #include <vector>
 
 #include "core/domain.h"
 #include "core/material_table.h"
 #include "core/particle_store.h"
 #include "neighbor/neighbor_list.h"
+#include "physics/mover_history_table.h"
 #include "physics/walls.h"
 
 namespace sid {
@@ -63,12 +63,12 @@ class MoverContacts {
     compute(s, nl, d, mt, dt, update, st, none);
   }
   std::size_t active() const { return history_.size(); }
-  const std::map<PairKey, TrackedHistory>& histories() const { return history_; }
-  std::map<PairKey, TrackedHistory>& histories() { return history_; }
+  const MoverHistoryTable& histories() const { return history_; }
+  MoverHistoryTable& histories() { return history_; }
 
  private:
   std::vector<std::int32_t> movers_;
-  std::map<PairKey, TrackedHistory> history_;
+  MoverHistoryTable history_;
   bool prune_at_next_pass_ = false;
 };
 
