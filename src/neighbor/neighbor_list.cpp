@@ -121,6 +121,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   slot.assign(partner.size(), kNoSlot);
   histories.clear();
   touched_pass.clear();
+  reserve_slots();
   if (!saved_.empty()) {
     std::vector<std::uint32_t> first(n), count(n, 0);
     for (std::size_t i = 0; i < n; ++i) {

@@ -5,6 +5,7 @@
 // larger key, ascending. Processing rows in order therefore adds every contribution to a particle in
 // ascending key of its partner, whatever the rank count. Pairs of two ghosts, two frozen particles, or
 // involving a mover are left out (movers are handled by MoverContacts).
+#include <cassert>
 #include <cstdint>
 #include <vector>
 
@@ -50,7 +51,14 @@ class NeighborList {
   // not touched at the previous pass as a new contact (its springs start from zero); kLiggghts keeps it.
   std::vector<std::uint32_t> touched_pass;
   std::uint32_t pass = 1;  // incremented by every force pass
+  // A slot per entry, reserved at build: the force loop never reallocates; unused pages stay untouched.
+  void reserve_slots() {
+    histories.reserve(partner.size());
+    touched_pass.reserve(partner.size());
+  }
+  // A bump into the reserved slots.
   std::uint32_t new_slot(const ContactHistory& h) {
+    assert(histories.size() < histories.capacity() && touched_pass.size() < touched_pass.capacity());
     histories.push_back(h);
     touched_pass.push_back(0);
     return static_cast<std::uint32_t>(histories.size() - 1);
