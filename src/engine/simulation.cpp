@@ -275,6 +275,21 @@ void Simulation::compute_forces(bool update, bool record) {
   lap(timers_, Phase::kBodyForces, t);
 }
 
+std::vector<ContactRecord> Simulation::contacts_now() const {
+  ParticleStore s = store_;  // the passes write forces, flags and histories: work on copies
+  NeighborList nl = nl_;
+  nl.reserve_slots();  // a copy keeps only the size
+  MoverContacts movers = movers_;
+  ForcePassStats st;
+  ContactBuffer sink;
+  const Domain& d = settings_.domain;
+  const double dt = settings_.dt;
+  compute_pair_forces(s, nl, d, materials_, dt, false, st, sink);
+  movers.compute(s, nl, d, materials_, dt, false, st, sink);
+  compute_wall_forces(s, walls_, wall_cand_, materials_, dt, false, st, sink);
+  return std::move(sink.records);
+}
+
 void Simulation::step() {
   if (!ready_) setup();
   Clock::time_point t = Clock::now();

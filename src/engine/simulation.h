@@ -119,6 +119,9 @@ class Simulation {
     observers_.push_back({every == 0 ? 1 : every, std::move(observer)});
   }
   const PhaseTimers& timers() const { return timers_; }
+  // The contacts of the current state as the next force pass would record them (pairs, movers, walls, in pass
+  // order), evaluated once on scratch copies: no history, force, counter or pass number of the run changes.
+  std::vector<ContactRecord> contacts_now() const;
   // Re-run setup after particles or flags were changed between stages.
   void mark_dirty() { ready_ = false; }
 

@@ -259,25 +259,4 @@ void apply_freeze(ParticleStore& s) {
     }
 }
 
-void for_each_pair_contact(const ParticleStore& s, const NeighborList& nl, const Domain& d,
-                           const MaterialTable& mt, double dt,
-                           const std::function<void(std::size_t, std::size_t, const Vec3&)>& f) {
-  ContactOutput out;
-  for (std::size_t r = 0; r + 1 < nl.row_start.size(); ++r) {
-    const std::int32_t a = nl.row_particle[r];
-    for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
-      const std::uint32_t e = nl.partner[k];
-      const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
-      const bool swap = e & NeighborList::kLowerId;
-      const std::size_t i = swap ? b : a, j = swap ? a : b;
-      // The state of the last pass: in kContact a slot not touched then is no longer this contact's.
-      const std::uint32_t sl = nl.slot[k];
-      const bool valid = sl != NeighborList::kNoSlot && (mt.interaction().history == HistoryMode::kLiggghts ||
-                                                         nl.touched_pass[sl] == nl.pass);
-      ContactHistory h = valid ? nl.histories[sl] : ContactHistory{};
-      if (canonical_contact(s, i, j, d, mt, dt, false, h, out)) f(i, j, out.force_i);
-    }
-  }
-}
-
 }  // namespace sid

@@ -1,7 +1,6 @@
 #pragma once
 // Force passes over a ParticleStore: pairs (Verlet list), movers, walls, gravity, freeze.
 // Pure computation on local data; knows nothing about ranks.
-#include <functional>
 #include <vector>
 
 #include "core/domain.h"
@@ -73,11 +72,6 @@ class MoverContacts {
 };
 
 void zero_forces(ParticleStore& s);
-// Calls f(i, j, force on i) for every touching listed pair, i the lower id, without updating any history
-// (measurements: contact stress, fabric).
-void for_each_pair_contact(const ParticleStore& s, const NeighborList& nl, const Domain& d,
-                           const MaterialTable& mt, double dt,
-                           const std::function<void(std::size_t, std::size_t, const Vec3&)>& f);
 template <class Sink = NoContacts>
 void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
                          double dt, bool update, ForcePassStats& st, Sink& sink);

@@ -38,17 +38,18 @@ OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double
   }
   // Love-Weber stress: sigma_zz V = sum over contacts of f_z l_z (l = branch vector), with the full contact
   // force of the law (normal spring, tangential spring, rolling, cohesion) as the force pass computes it.
-  for_each_pair_contact(
-      s, nl, d, sim.materials(), sim.settings().dt, [&](std::size_t i, std::size_t j, const Vec3& fi) {
-        const std::size_t lo = s.id[i] < s.id[j] ? i : j;
-        if (lo >= s.n_owned() || (s.frozen(i) && s.frozen(j))) return;
-        const Vec3 pi = image_position(s, i, d), pj = image_position(s, j, d);
-        const double xm = 0.5 * (pi[0] + pj[0]);
-        if (xm < x_lo || xm >= x_hi) return;
-        const int kb = static_cast<int>(std::floor((surface - 0.5 * (pi[2] + pj[2])) / bin));
-        if (kb < 0 || kb >= bins) return;
-        o.stress_zz[kb] += fi[2] * (pi[2] - pj[2]);
-      });
+  for (const ContactRecord& c : sim.contacts_now()) {
+    if (c.j < 0 || s.mover(c.i) || s.mover(c.j)) continue;  // grain pairs only
+    const std::size_t i = c.i, j = c.j;
+    const std::size_t lo = s.id[i] < s.id[j] ? i : j;
+    if (lo >= s.n_owned() || (s.frozen(i) && s.frozen(j))) continue;
+    const Vec3 pi = image_position(s, i, d), pj = image_position(s, j, d);
+    const double xm = 0.5 * (pi[0] + pj[0]);
+    if (xm < x_lo || xm >= x_hi) continue;
+    const int kb = static_cast<int>(std::floor((surface - 0.5 * (pi[2] + pj[2])) / bin));
+    if (kb < 0 || kb >= bins) continue;
+    o.stress_zz[kb] += c.force_i[2] * (pi[2] - pj[2]);
+  }
   return o;
 }
 
