@@ -131,6 +131,42 @@ TEST(StepperHooks, HooksChangeNoBitAndRunInOrder) {
   EXPECT_NE(tm.top(3).find("%"), std::string::npos);
 }
 
+// Simulation::contacts_now (measurements between steps, e.g. prepare's contact stress) evaluates on scratch
+// copies: asking twice gives the same bits, and a run that asks changes no bit of the trajectory.
+TEST(StepperHooks, ContactsNowChangesNothing) {
+  Simulation plain = make_bed();
+  plain.setup();
+  plain.run(600);
+
+  Simulation probed = make_bed();
+  std::size_t seen = 0;
+  probed.add_after_step([&](const Simulation& s) {
+    if (s.counters().step % 25 != 0) return;
+    const std::vector<ContactRecord> a = s.contacts_now(), b = s.contacts_now();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].i, b[k].i);
+      EXPECT_EQ(a[k].j, b[k].j);
+      EXPECT_EQ(a[k].force_i, b[k].force_i);
+    }
+    seen += a.size();
+  });
+  probed.setup();
+  probed.run(600);
+  EXPECT_GT(seen, 24u * 10);
+  std::map<std::int64_t, std::size_t> where;
+  for (std::size_t i = 0; i < probed.store().n_owned(); ++i) where[probed.store().id[i]] = i;
+  const ParticleStore &p = plain.store(), &q = probed.store();
+  ASSERT_EQ(p.n_owned(), q.n_owned());
+  for (std::size_t i = 0; i < p.n_owned(); ++i) {
+    const std::size_t k = where.at(p.id[i]);
+    EXPECT_EQ(p.x[i], q.x[k]) << "particle " << p.id[i];
+    EXPECT_EQ(p.v[i], q.v[k]) << "particle " << p.id[i];
+    EXPECT_EQ(p.w[i], q.w[k]) << "particle " << p.id[i];
+  }
+  EXPECT_EQ(plain.counters().stale_springs, probed.counters().stale_springs);
+}
+
 // The worked example of docs/design.md ("Where the next features plug in"), checked against a brute-force
 // count of touching partners at the observed steps.
 TEST(StepperHooks, DesignDocExampleMeanCoordination) {
