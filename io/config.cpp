@@ -610,8 +610,8 @@ RunConfig load_config(const std::string& path) {
   } catch (const std::exception& e) {
     throw ConfigError(path + ": cannot read: " + e.what());
   }
-  const std::set<std::string> known = {"domain",   "species", "interaction", "run",
-                                       "generate", "set",     "prepare",     "impact", "sensors"};
+  const std::set<std::string> known = {"domain", "species", "interaction", "run",    "generate",
+                                       "set",    "prepare", "impact",      "sensors"};
   for (const auto& [k, v] : root)
     if (!known.count(std::string(k.str())))
       throw ConfigError(where(path, k.source()) + ": " + std::string(k.str()) +

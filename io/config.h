@@ -10,10 +10,10 @@
 
 #include "channel/impact_spec.h"
 #include "channel/prepare_spec.h"
-#include "sensors/sensor_settings.h"
 #include "core/species.h"
 #include "engine/generators.h"
 #include "engine/simulation.h"
+#include "sensors/sensor_settings.h"
 
 namespace sid {
 
@@ -40,7 +40,8 @@ struct RunConfig {
   std::optional<GeneratorSpec> generate;
   std::optional<PrepareSpec> prepare;  // `sid prepare`: build the bed instead of reading or generating it
   std::optional<ImpactSpec> impact;    // the wave experiment on the bed of [run] initial
-  std::optional<SensorSettings> sensors;  // its sensor grid (on with [impact] unless [sensors] enabled = false)
+  std::optional<SensorSettings>
+      sensors;                         // its sensor grid (on with [impact] unless [sensors] enabled = false)
   std::string checkpoint_initial;      // [run] initial names a sid checkpoint (.h5): full state, histories
   std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0 = only on a signal and at the end)
   int checkpoint_keep = 2;             // checkpoints kept in checkpoints/

@@ -106,7 +106,8 @@ void Runner::restore(const nlohmann::json& j) {
   try {
     stage_ = j.at("stage_index").get<std::size_t>();
     const bool finished = stage_ == stages_.size() && j.at("stage").get<std::string>().empty();
-    if (!finished && (stage_ >= stages_.size() || stages_[stage_]->name() != j.at("stage").get<std::string>()))
+    if (!finished &&
+        (stage_ >= stages_.size() || stages_[stage_]->name() != j.at("stage").get<std::string>()))
       throw std::invalid_argument("the checkpoint is in stage '" + j.at("stage").get<std::string>() +
                                   "', which this command does not have");
     entered_ = j.at("entered").get<bool>();

@@ -37,8 +37,8 @@ class Runner {
   void restore(const nlohmann::json& state);
 
   bool finished() const { return stage_ >= stages_.size(); }  // every stage done
-  double wall_seconds() const;                               // stepping time, including that before a resume
-  double particle_steps() const { return particle_steps_; }  // stepped by this process
+  double wall_seconds() const;                                // stepping time, including that before a resume
+  double particle_steps() const { return particle_steps_; }   // stepped by this process
   double process_wall_seconds() const { return process_wall_; }
   std::uint64_t steps_taken() const { return taken_; }  // by this process
 

@@ -277,7 +277,7 @@ void Simulation::compute_forces(bool update, bool record) {
 
 std::vector<ContactRecord> Simulation::contacts_now() const {
   if (nl_.row_start.empty()) return {};  // no lists before the first build
-  ParticleStore s = store_;  // the passes write forces, flags and histories: work on copies
+  ParticleStore s = store_;              // the passes write forces, flags and histories: work on copies
   NeighborList nl = nl_;
   nl.reserve_slots();  // a copy keeps only the size
   MoverContacts movers = movers_;
