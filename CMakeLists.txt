@@ -128,11 +128,11 @@ target_link_libraries(sid_parallel PUBLIC sid_decomposition sid_io sid_engine MP
 
 # What commands compose: start states, initial conditions, output files and schedules, exit codes.
 add_library(sid_driver STATIC
-  src/driver/start_state.cpp
-  src/driver/initial_conditions.cpp
-  src/driver/run_outputs.cpp
-  src/driver/prepare_start.cpp
-  src/driver/prepare_outputs.cpp
+  src/app/start_state.cpp
+  src/app/initial_conditions.cpp
+  src/app/run_outputs.cpp
+  src/app/prepare_start.cpp
+  src/app/prepare_outputs.cpp
 )
 target_include_directories(sid_driver PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(sid_driver PUBLIC sid_parallel sid_io sid_channel sid_sensors sid_engine sid_theory

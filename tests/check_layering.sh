@@ -39,13 +39,11 @@ check src/sensors core physics neighbor engine analysis theory sensors decomposi
 check src/channel core physics neighbor engine analysis theory sensors channel decomposition/communicator.h
 check decomposition core physics neighbor engine analysis decomposition
 check io core physics neighbor engine analysis theory sensors channel decomposition io
-# What commands compose: everything but the commands themselves.
-check src/driver core physics neighbor engine analysis theory sensors channel decomposition io driver
 [ -s "$tmp" ] && status=1
 
 # MPI only in the seams: decomposition/, io/ and the app front end.
-bad=$(grep -rlE '#include[[:space:]]*[<"]mpi\.h[>"]' src | grep -vE '^src/(app|driver)/')
-[ -n "$bad" ] && { echo "<mpi.h> outside decomposition/, io/, src/driver/ and src/app/:"; echo "$bad"; status=1; }
+bad=$(grep -rlE '#include[[:space:]]*[<"]mpi\.h[>"]' src | grep -vE '^src/app/')
+[ -n "$bad" ] && { echo "<mpi.h> outside decomposition/, io/ and src/app/:"; echo "$bad"; status=1; }
 # HDF5 only in the file formats.
 bad=$(grep -rlE '#include[[:space:]]*[<"](hdf5|H5[A-Za-z]*)\.h[>"]' src decomposition)
 [ -n "$bad" ] && { echo "HDF5 outside io/:"; echo "$bad"; status=1; }

@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/command_errors.h"
+#include "app/exchange_setup.h"
+#include "app/prepare_outputs.h"
+#include "app/prepare_start.h"
 #include "channel/settle_stages.h"
-#include "driver/command_errors.h"
-#include "driver/exchange_setup.h"
-#include "driver/prepare_outputs.h"
-#include "driver/prepare_start.h"
 #include "engine/runner.h"
 #include "engine/stop_signal.h"
 

@@ -5,12 +5,12 @@
 #include <fstream>
 #include <iostream>
 
+#include "app/command_errors.h"
+#include "app/exchange_setup.h"
+#include "app/initial_conditions.h"
+#include "app/run_outputs.h"
+#include "app/start_state.h"
 #include "channel/impact_stage.h"
-#include "driver/command_errors.h"
-#include "driver/exchange_setup.h"
-#include "driver/initial_conditions.h"
-#include "driver/run_outputs.h"
-#include "driver/start_state.h"
 #include "engine/runner.h"
 #include "engine/stop_signal.h"
 #include "engine/timed_stage.h"

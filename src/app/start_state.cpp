@@ -1,4 +1,4 @@
-#include "driver/start_state.h"
+#include "app/start_state.h"
 
 #include <algorithm>
 #include <filesystem>

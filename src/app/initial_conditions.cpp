@@ -1,4 +1,4 @@
-#include "driver/initial_conditions.h"
+#include "app/initial_conditions.h"
 
 #include <algorithm>
 #include <cmath>

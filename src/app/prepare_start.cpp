@@ -1,4 +1,4 @@
-#include "driver/prepare_start.h"
+#include "app/prepare_start.h"
 
 #include <algorithm>
 #include <cmath>

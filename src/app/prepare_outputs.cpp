@@ -1,4 +1,4 @@
-#include "driver/prepare_outputs.h"
+#include "app/prepare_outputs.h"
 
 #include <cmath>
 #include <cstdio>

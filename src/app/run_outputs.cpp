@@ -1,4 +1,4 @@
-#include "driver/run_outputs.h"
+#include "app/run_outputs.h"
 
 #include <stdexcept>
 

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "app/start_state.h"
 #include "channel/channel_fill.h"
 #include "channel/prepare_plan.h"
-#include "driver/start_state.h"
 
 namespace sid {
 
