@@ -49,7 +49,7 @@ void dataset(hid_t group, const char* name, const std::vector<double>& v, std::v
 
 }  // namespace
 
-void write_sensors_file(const std::string& path, const SensorReducer& sensors, double v0) {
+void write_sensors_file(const std::string& path, const SensorRecord& sensors, double v0) {
   const SensorGeometry& g = sensors.geometry();
   const std::vector<SensorDetector>& det = sensors.detectors();
   const std::string tmp = path + ".tmp";

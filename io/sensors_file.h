@@ -3,10 +3,10 @@
 // docs/measurements.md). Written by rank 0 alone: the detectors live there.
 #include <string>
 
-#include "sensors/sensor_reducer.h"
+#include "sensors/sensor_record.h"
 
 namespace sid {
 
-void write_sensors_file(const std::string& path, const SensorReducer& sensors, double v0);
+void write_sensors_file(const std::string& path, const SensorRecord& sensors, double v0);
 
 }  // namespace sid

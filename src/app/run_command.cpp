@@ -123,7 +123,7 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     if (const auto* impact = dynamic_cast<const ImpactStage*>(stage.get())) {
       results = impact_summary(*impact);
       if (impact->sensors() && root)
-        write_sensors_file((out / "sensors.h5").string(), *impact->sensors(), cfg.impact->v0);
+        write_sensors_file((out / "sensors.h5").string(), impact->sensors()->record(), cfg.impact->v0);
     }
     write_run_summary(out, cfg, config_path, sim, *exchange, runner, n0, start.checkpoint, final_checkpoint,
                       results);

@@ -196,8 +196,9 @@ std::string ImpactStage::status() const {
   char speed[64] = "";
   if (const double c = front_speed(); c > 0) std::snprintf(speed, sizeof speed, ", c_front %.3g m/s", c);
   char sensed[64] = "";  // the sensors' arrival front (rank 0, where the progress line is printed)
-  if (sensors_ && !sensors_->detectors().empty())
-    std::snprintf(sensed, sizeof sensed, ", sensors at %.0f R", (sensors_->front_x() - x_lo_) / base_r_);
+  if (sensors_ && sensors_->root())
+    std::snprintf(sensed, sizeof sensed, ", sensors at %.0f R",
+                  (sensors_->record().front_x() - x_lo_) / base_r_);
   char buf[224];
   std::snprintf(buf, sizeof buf, "front %.4g m (%.0f R)%s%s, free KE %.3g J", front_.back().second,
                 (front_.back().second - x_lo_) / base_r_, speed, sensed, last_ke_);

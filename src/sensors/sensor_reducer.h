@@ -10,9 +10,8 @@
 #include "decomposition/communicator.h"
 #include "engine/simulation.h"
 #include "sensors/sensor_grid.h"
+#include "sensors/sensor_record.h"
 #include "sensors/sensor_settings.h"
-#include "sensors/wave_detectors.h"
-#include "sensors/wave_fits.h"
 
 namespace sid {
 
@@ -32,26 +31,25 @@ class SensorReducer {
 
   const SensorGeometry& geometry() const { return geo_; }
   std::uint64_t every() const { return every_; }
-  const std::vector<SensorDetector>& detectors() const { return det_; }  // rank 0: every sensor
-  // Farthest column centre (m) where some row has seen the wave arrive, on rank 0 (x_lo before any).
-  double front_x() const;
-  // Fits and profiles (rank 0).
-  nlohmann::json results() const;
+  bool root() const { return root_; }
+  // What the grid recorded: filled on rank 0 only (the samples are gathered there).
+  const SensorRecord& record() const { return record_; }
+  // Fits and profiles (rank 0; empty elsewhere).
+  nlohmann::json results() const { return root_ ? record_.results() : nlohmann::json(); }
   nlohmann::json state() const;  // the detectors, for a stop checkpoint (rank 0; empty elsewhere)
   void restore(const nlohmann::json& j);
 
  private:
   void sample(const Simulation& sim);
-  SpeedFit row_fit(int row, const double range[2], bool arrival) const;
 
   SensorSettings set_;
   double base_r_, width_;
   SensorGeometry geo_;
+  SensorRecord record_;
   SensorQuanta q_;
   std::uint64_t every_ = 1;
   double t0_ = 0;
   GrainContactSums sums_;
-  std::vector<SensorDetector> det_;
   bool root_ = false;
 };
 

@@ -1,0 +1,96 @@
+#include "sensors/sensor_record.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sid {
+
+SensorRecord::SensorRecord(const SensorGeometry& g, const SensorSettings& set, double base_radius,
+                           std::uint64_t every)
+    : geo_(g), set_(set), base_r_(base_radius), every_(every) {
+  det_.assign(static_cast<std::size_t>(geo_.sensors()), SensorDetector{});
+}
+
+void SensorRecord::add(double t, const std::vector<SensorSample>& all) {
+  const std::size_t n = std::min(all.size(), det_.size());
+  for (std::size_t k = 0; k < n; ++k) det_[k].add(t, all[k], set_.detect);
+}
+
+void SensorRecord::finish() {
+  for (SensorDetector& d : det_) d.finish(set_.detect);
+}
+
+double SensorRecord::front_x() const {
+  double front = geo_.x_edge(0);
+  for (int c = 0; c < geo_.columns(); ++c)
+    for (int r = 0; r < geo_.rows(); ++r)
+      if (at(c, r).arrival_time >= 0) front = std::max(front, column_centre(c));
+  return front;
+}
+
+SpeedFit SensorRecord::row_fit(int row, const double range[2], bool arrival) const {
+  std::vector<double> t, x;
+  for (int c = 0; c < geo_.columns(); ++c) {
+    const double xc = column_centre(c);
+    const double xr = (xc - geo_.x_edge(0)) / base_r_;
+    if (xr < range[0] || xr > range[1]) continue;
+    const SensorDetector& d = at(c, row);
+    t.push_back(arrival ? d.arrival_time : d.peak_time);
+    x.push_back(xc);
+  }
+  return fit_speed(t, x);
+}
+
+nlohmann::json SensorRecord::results() const {
+  auto fit_json = [](const SpeedFit& f) {
+    return nlohmann::json{{"speed_m_per_s", f.speed},
+                          {"stderr_m_per_s", f.stderr_speed},
+                          {"points", f.points},
+                          {"outliers_dropped", f.dropped}};
+  };
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<double> cw, cp;
+  for (int r = 0; r < geo_.rows(); ++r) {
+    const SpeedFit w = row_fit(r, set_.cw_range, false), p = row_fit(r, set_.cp_range, false);
+    const SpeedFit pa = row_fit(r, set_.cp_range, true);
+    if (w.ok()) cw.push_back(w.speed);
+    if (p.ok()) cp.push_back(p.speed);
+    // Depth of the row's middle below the grain line, in R.
+    const double depth = (geo_.grain_line() - 0.5 * (geo_.z_edge(r) + geo_.z_edge(r + 1))) / base_r_;
+    rows.push_back(
+        {{"depth_over_R", depth}, {"c_w", fit_json(w)}, {"c_p", fit_json(p)}, {"c_p_arrival", fit_json(pa)}});
+  }
+  auto mean_sd = [](const std::vector<double>& v) {
+    double m = 0, s = 0;
+    for (double a : v) m += a;
+    if (!v.empty()) m /= static_cast<double>(v.size());
+    for (double a : v) s += (a - m) * (a - m);
+    return nlohmann::json{{"mean", m},
+                          {"sd", v.size() > 1 ? std::sqrt(s / static_cast<double>(v.size() - 1)) : 0.0},
+                          {"rows", v.size()}};
+  };
+  return {{"sensor_pitch_m", geo_.pitch()},
+          {"columns", geo_.columns()},
+          {"rows", geo_.rows()},
+          {"grain_line_m", geo_.grain_line()},
+          {"sample_every_steps", every_},
+          {"membership", set_.rule == SensorMembership::kWhole ? "whole" : "centre"},
+          {"c_w_over_rows", mean_sd(cw)},
+          {"c_p_over_rows", mean_sd(cp)},
+          {"per_row", rows}};
+}
+
+nlohmann::json SensorRecord::state() const {
+  nlohmann::json d = nlohmann::json::array();
+  for (const SensorDetector& s : det_) d.push_back(s.to_json());
+  return d;
+}
+
+void SensorRecord::restore(const nlohmann::json& d) {
+  if (d.size() != det_.size())
+    throw std::invalid_argument("the checkpoint's sensor grid differs from this one");
+  for (std::size_t k = 0; k < det_.size(); ++k) det_[k] = SensorDetector::from_json(d[k]);
+}
+
+}  // namespace sid

@@ -1,0 +1,48 @@
+#pragma once
+// What a sensor grid has recorded of a wave: the grid, the per-sensor detectors fed one sample of every
+// sensor at a time, and the results computed from them (speed fits, profiles). No communication and no
+// Simulation: the in-situ reducer feeds it on rank 0, `sid measure` feeds it from a series of dumps.
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "sensors/sensor_grid.h"
+#include "sensors/sensor_settings.h"
+#include "sensors/wave_detectors.h"
+#include "sensors/wave_fits.h"
+
+namespace sid {
+
+class SensorRecord {
+ public:
+  SensorRecord() = default;
+  SensorRecord(const SensorGeometry& g, const SensorSettings& set, double base_radius, std::uint64_t every);
+  // One sample of every sensor (index column * rows + row), t in s since the start of the wave.
+  void add(double t, const std::vector<SensorSample>& all);
+  void finish();  // ends the filtered detectors
+
+  const SensorGeometry& geometry() const { return geo_; }
+  const SensorSettings& settings() const { return set_; }
+  double base_radius() const { return base_r_; }
+  std::uint64_t every() const { return every_; }
+  const std::vector<SensorDetector>& detectors() const { return det_; }
+  const SensorDetector& at(int column, int row) const { return det_[column * geo_.rows() + row]; }
+  double column_centre(int c) const { return 0.5 * (geo_.x_edge(c) + geo_.x_edge(c + 1)); }
+  // Farthest column centre (m) where some row has seen the wave arrive (x_lo before any).
+  double front_x() const;
+  // A row's speed fit over column centres in range (R from x_lo), on peak or arrival times.
+  SpeedFit row_fit(int row, const double range[2], bool arrival) const;
+  nlohmann::json results() const;
+
+  nlohmann::json state() const;  // the detectors, for a stop checkpoint
+  void restore(const nlohmann::json& j);
+
+ private:
+  SensorGeometry geo_;
+  SensorSettings set_;
+  double base_r_ = 0;
+  std::uint64_t every_ = 1;
+  std::vector<SensorDetector> det_;
+};
+
+}  // namespace sid
