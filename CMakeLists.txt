@@ -54,6 +54,7 @@ add_library(sid_sensors STATIC
   src/sensors/wave_detectors.cpp
   src/sensors/wave_fits.cpp
   src/sensors/sensor_record.cpp
+  src/sensors/wave_profiles.cpp
   src/sensors/sensor_reducer.cpp
   src/analysis/slice_packing.cpp
 )

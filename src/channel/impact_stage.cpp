@@ -109,8 +109,9 @@ void ImpactStage::enter(Simulation& sim) {
   start_ = start_impact(sim, comm_, spec_, base_r_, density_);
   t0_ = sim.counters().time;
   if (sensor_settings_) {
+    sim.setup();  // the setup pass the next step would run: the sensors' t = 0 sample reads its forces
     sensors_ = std::make_unique<SensorReducer>(sim, *sensor_settings_, base_r_, wave_speed_, quanta_);
-    sensors_->attach(sim);
+    sensors_->attach(sim, true);
   }
 }
 
@@ -121,7 +122,7 @@ void ImpactStage::resume(Simulation& sim) {
   sensors_ = std::make_unique<SensorReducer>(sim, *sensor_settings_, base_r_, wave_speed_, quanta_,
                                              saved_sensors_.at("grain_line_m").get<double>());
   sensors_->restore(saved_sensors_);
-  sensors_->attach(sim);
+  sensors_->attach(sim, false);
 }
 
 std::uint64_t ImpactStage::block_steps(const Simulation& sim) const {

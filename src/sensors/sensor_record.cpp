@@ -4,11 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sensors/wave_profiles.h"
+
 namespace sid {
 
 SensorRecord::SensorRecord(const SensorGeometry& g, const SensorSettings& set, double base_radius,
-                           std::uint64_t every)
-    : geo_(g), set_(set), base_r_(base_radius), every_(every) {
+                           std::uint64_t every, double interval_s)
+    : geo_(g), set_(set), base_r_(base_radius), every_(every), interval_(interval_s) {
   det_.assign(static_cast<std::size_t>(geo_.sensors()), SensorDetector{});
 }
 
@@ -75,10 +77,23 @@ nlohmann::json SensorRecord::results() const {
           {"rows", geo_.rows()},
           {"grain_line_m", geo_.grain_line()},
           {"sample_every_steps", every_},
+          {"sample_interval_s", interval_},
           {"membership", set_.rule == SensorMembership::kWhole ? "whole" : "centre"},
           {"c_w_over_rows", mean_sd(cw)},
           {"c_p_over_rows", mean_sd(cp)},
-          {"per_row", rows}};
+          {"per_row", rows},
+          {"region", region_json()},
+          {"blast_loading", to_json(blast_loading(*this))},
+          {"wavefront_angle", to_json(wavefront_angle(*this))}};
+}
+
+nlohmann::json SensorRecord::region_json() const {
+  const ColumnRange reg = measurement_region(*this);
+  nlohmann::json j = to_json(depth_profile(*this));
+  j["columns"] = {reg.begin, reg.end};
+  j["x_over_R"] = {reg.end > reg.begin ? (column_centre(reg.begin) - geo_.x_edge(0)) / base_r_ : 0.0,
+                   reg.end > reg.begin ? (column_centre(reg.end - 1) - geo_.x_edge(0)) / base_r_ : 0.0};
+  return j;
 }
 
 nlohmann::json SensorRecord::state() const {

@@ -16,7 +16,9 @@ namespace sid {
 class SensorRecord {
  public:
   SensorRecord() = default;
-  SensorRecord(const SensorGeometry& g, const SensorSettings& set, double base_radius, std::uint64_t every);
+  // interval_s: the time between samples (every x dt).
+  SensorRecord(const SensorGeometry& g, const SensorSettings& set, double base_radius, std::uint64_t every,
+               double interval_s);
   // One sample of every sensor (index column * rows + row), t in s since the start of the wave.
   void add(double t, const std::vector<SensorSample>& all);
   void finish();  // ends the filtered detectors
@@ -25,6 +27,7 @@ class SensorRecord {
   const SensorSettings& settings() const { return set_; }
   double base_radius() const { return base_r_; }
   std::uint64_t every() const { return every_; }
+  double sample_interval() const { return interval_; }
   const std::vector<SensorDetector>& detectors() const { return det_; }
   const SensorDetector& at(int column, int row) const { return det_[column * geo_.rows() + row]; }
   double column_centre(int c) const { return 0.5 * (geo_.x_edge(c) + geo_.x_edge(c + 1)); }
@@ -32,16 +35,21 @@ class SensorRecord {
   double front_x() const;
   // A row's speed fit over column centres in range (R from x_lo), on peak or arrival times.
   SpeedFit row_fit(int row, const double range[2], bool arrival) const;
+  // Everything the grid says about the wave: per-row speed fits, the measurement region's profiles, the
+  // blast-loading zone, the wavefront angle (sensors/wave_profiles.h).
   nlohmann::json results() const;
 
   nlohmann::json state() const;  // the detectors, for a stop checkpoint
   void restore(const nlohmann::json& j);
 
  private:
+  nlohmann::json region_json() const;
+
   SensorGeometry geo_;
   SensorSettings set_;
   double base_r_ = 0;
   std::uint64_t every_ = 1;
+  double interval_ = 0;
   std::vector<SensorDetector> det_;
 };
 

@@ -27,27 +27,36 @@ SensorReducer::SensorReducer(const Simulation& sim, const SensorSettings& set, d
   geo_ = SensorGeometry(d.lo[0], d.hi[0], d.lo[2], grain_line, pitch);
   every_ = set.every > 0 ? set.every : sensor_sampling_steps(pitch, wave_speed, sim.settings().dt);
   root_ = cm.rank() == 0;
-  record_ = SensorRecord(geo_, set, base_radius, every_);  // fed on rank 0 only
+  record_ = SensorRecord(geo_, set, base_radius, every_, every_ * sim.settings().dt);  // fed on rank 0 only
   t0_ = sim.counters().time;
 }
 
-void SensorReducer::attach(Simulation& sim) {
-  sim.add_contact_observer(every_, [this](const Simulation& s, const std::vector<ContactRecord>& records) {
-    const ParticleStore& p = s.store();
-    sums_.reset(p.n_owned());
-    for (const ContactRecord& c : records) {
-      if (c.j < 0) continue;  // walls: not particle-particle contacts (the authors' dump local has none)
-      // Each owned side takes its half of the pair virial, (x_i - x_j) (x) F_i, the same for both sides.
-      const Vec3& b = c.branch;
-      const Vec3& f = c.force_i;
-      const double v[6] = {b[0] * f[0], b[1] * f[1], b[2] * f[2], b[0] * f[1], b[0] * f[2], b[1] * f[2]};
-      for (const std::int32_t k : {c.i, c.j}) {
-        if (static_cast<std::size_t>(k) >= p.n_owned()) continue;
-        sums_.overlap_sum[k] += c.overlap;
-        ++sums_.contacts[k];
-        for (int a = 0; a < 6; ++a) sums_.virial[k][a] += 0.5 * v[a];
-      }
+void SensorReducer::accumulate(const ParticleStore& p, const std::vector<ContactRecord>& records) {
+  sums_.reset(p.n_owned());
+  for (const ContactRecord& c : records) {
+    if (c.j < 0) continue;  // walls: not particle-particle contacts (the authors' dump local has none)
+    // Each owned side takes its half of the pair virial, (x_i - x_j) (x) F_i, the same for both sides.
+    const Vec3& b = c.branch;
+    const Vec3& f = c.force_i;
+    const double v[6] = {b[0] * f[0], b[1] * f[1], b[2] * f[2], b[0] * f[1], b[0] * f[2], b[1] * f[2]};
+    for (const std::int32_t k : {c.i, c.j}) {
+      if (static_cast<std::size_t>(k) >= p.n_owned()) continue;
+      sums_.overlap_sum[k] += c.overlap;
+      ++sums_.contacts[k];
+      for (int a = 0; a < 6; ++a) sums_.virial[k][a] += 0.5 * v[a];
     }
+  }
+}
+
+void SensorReducer::attach(Simulation& sim, bool sample_start) {
+  if (sample_start) {
+    // The t = 0 reading (delta_0 at rest, the baseline F0): the contacts of the state as it stands, as the
+    // decks' first dump at the setup of the impact run. Needs the lists of a finished setup.
+    accumulate(sim.store(), sim.contacts_now());
+    sample(sim);
+  }
+  sim.add_contact_observer(every_, [this](const Simulation& s, const std::vector<ContactRecord>& records) {
+    accumulate(s.store(), records);
   });
   sim.add_after_step([this](const Simulation& s) {
     if (s.counters().step % every_ == 0) sample(s);

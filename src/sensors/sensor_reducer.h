@@ -24,8 +24,9 @@ class SensorReducer {
   // given grain line (a resumed run: the grid of the start).
   SensorReducer(const Simulation& sim, const SensorSettings& set, double base_radius, double wave_speed,
                 SensorQuanta quanta, double grain_line = std::nan(""));
-  // Registers the contact observer and the end-of-step sampling on `sim`; sampling starts now.
-  void attach(Simulation& sim);
+  // Registers the contact observer and the end-of-step sampling on `sim`; with sample_start, the state as
+  // it stands now is the first sample (t = 0; `sim` must be set up).
+  void attach(Simulation& sim, bool sample_start);
   // Ends the filtered detectors (rank 0).
   void finish();
 
@@ -41,6 +42,7 @@ class SensorReducer {
 
  private:
   void sample(const Simulation& sim);
+  void accumulate(const ParticleStore& p, const std::vector<ContactRecord>& records);
 
   SensorSettings set_;
   double base_r_, width_;
