@@ -55,6 +55,7 @@ add_library(sid_sensors STATIC
   src/sensors/wave_fits.cpp
   src/sensors/sensor_record.cpp
   src/sensors/wave_profiles.cpp
+  src/sensors/dilation.cpp
   src/sensors/sensor_reducer.cpp
   src/analysis/slice_packing.cpp
 )
@@ -133,6 +134,7 @@ add_library(sid_driver STATIC
   src/app/start_state.cpp
   src/app/initial_conditions.cpp
   src/app/run_outputs.cpp
+  src/app/impact_dilation.cpp
   src/app/prepare_start.cpp
   src/app/prepare_outputs.cpp
 )

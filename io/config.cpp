@@ -509,6 +509,7 @@ void read_impact(const toml::table& root, const std::string& path, RunConfig& c)
   }
   s.max_time = r.non_negative("max_time", 0);
   s.keep_spins = r.boolean("keep_spins").value_or(s.keep_spins);
+  s.dilation = r.boolean("dilation").value_or(s.dilation);
   r.finish();
   if (c.prepare)
     throw ConfigError(
@@ -731,7 +732,8 @@ std::string config_echo(const RunConfig& c) {
     toml::table t{{"v0", m.v0},
                   {"density_ratio", m.density_ratio},
                   {"landed_fraction", m.landed_fraction},
-                  {"keep_spins", m.keep_spins}};
+                  {"keep_spins", m.keep_spins},
+                  {"dilation", m.dilation}};
     if (m.strip_width > 0) t.insert("strip_width", m.strip_width);
     if (m.raft_height > 0) t.insert("raft_height", m.raft_height);
     if (m.max_time > 0) t.insert("max_time", m.max_time);

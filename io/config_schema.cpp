@@ -39,6 +39,8 @@ std::vector<SchemaEntry> experiment_schema() {
        "simulated-time limit of the impact run"},
       {"impact", "keep_spins", "bool", "-", "true",
        "keep the settling spins at the start, as the decks' velocity set does"},
+      {"impact", "dilation", "bool", "-", "true",
+       "measure the dilation: Voronoi packing per depth at the start and the end (%drho(z), z_SD, dz)"},
       {"sensors", "enabled", "bool", "-", "true",
        "measure the impact run with a sensor grid (docs/measurements.md)"},
       {"sensors", "pitch", "float", "m", "4 R",

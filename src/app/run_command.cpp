@@ -7,6 +7,7 @@
 
 #include "app/command_errors.h"
 #include "app/exchange_setup.h"
+#include "app/impact_dilation.h"
 #include "app/initial_conditions.h"
 #include "app/run_outputs.h"
 #include "app/start_state.h"
@@ -34,9 +35,17 @@ int export_instead(const RunOptions& opt, const RunConfig& cfg, const Simulation
 }
 
 // The run's one stage: the impact experiment of an [impact] table, else [run] steps of plain stepping.
-std::unique_ptr<Stage> run_stage(const RunConfig& cfg, const Simulation& sim, Communicator& cm) {
+std::unique_ptr<Stage> run_stage(const RunConfig& cfg, const Simulation& sim, Communicator& cm,
+                                 MPI_Comm comm) {
   if (!cfg.impact) return std::make_unique<TimedStage>("run", sim, cfg.steps);
-  return std::make_unique<ImpactStage>(*cfg.impact, sim, cm, cfg.species, cfg.steps, cfg.sensors);
+  auto impact = std::make_unique<ImpactStage>(*cfg.impact, sim, cm, cfg.species, cfg.steps, cfg.sensors);
+  if (cfg.impact->dilation) {
+    const double r = cfg.species.front().radius;
+    const double bin = cfg.sensors ? sensor_pitch(*cfg.sensors, r) : 4.0 * r;  // the sensor rows
+    impact->set_packing_probe(
+        [comm, r, bin](const Simulation& s) { return measure_depth_packing(s, comm, r, bin); });
+  }
+  return impact;
 }
 
 }  // namespace
@@ -89,7 +98,7 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     }
     RunOutputs outputs(out, cfg, sim, *exchange, comm, resuming);
     Runner runner(sim, cm, RunnerOptions{quiet, cfg.progress_seconds});
-    const std::unique_ptr<Stage> stage = run_stage(cfg, sim, cm);
+    const std::unique_ptr<Stage> stage = run_stage(cfg, sim, cm, comm);
     runner.add_stage(*stage);
     outputs.schedule(runner);
     if (resuming && cfg.impact) {  // inside the experiment where it stopped (a timed run needs only the step)

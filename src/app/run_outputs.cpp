@@ -182,7 +182,8 @@ nlohmann::json impact_summary(const ImpactStage& impact) {
             {"front_speed_m_per_s", c},
             {"front_speed_stderr_m_per_s", err},
             {"front_time_s_x_m", front}}},
-          {"sensors", impact.sensors() ? impact.sensors()->results() : nlohmann::json()}};
+          {"sensors", impact.sensors() ? impact.sensors()->results() : nlohmann::json()},
+          {"dilation", impact.dilation()}};
 }
 
 }  // namespace sid

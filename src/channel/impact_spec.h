@@ -13,6 +13,7 @@ struct ImpactSpec {
                                   // energy is below this fraction of its peak (lofted grains landed)
   double max_time = 0;            // simulated-time limit (s); 0 = 3 L / v0 + 10 sqrt(2 H / g)
   bool keep_spins = true;         // the decks' `velocity all set 0 0 0` leaves the settling spins
+  bool dilation = true;           // Voronoi packing per depth at the start and the end (%drho, z_SD, dz)
 };
 
 }  // namespace sid

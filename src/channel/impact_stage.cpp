@@ -106,6 +106,13 @@ ImpactStage::ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communic
 }
 
 void ImpactStage::enter(Simulation& sim) {
+  if (probe_) {  // the settled bed as it was poured: the reference of the dilation
+    start_packing_ = to_json(probe_(sim));
+    const Domain& d = sim.settings().domain;
+    const SensorGeometry columns(d.lo[0], d.hi[0], d.lo[2], d.hi[2],
+                                 sensor_pitch(sensor_settings_.value_or(SensorSettings{}), base_r_));
+    markers_ = pick_surface_markers(sim.store(), columns, comm_);
+  }
   start_ = start_impact(sim, comm_, spec_, base_r_, density_);
   t0_ = sim.counters().time;
   if (sensor_settings_) {
@@ -123,6 +130,27 @@ void ImpactStage::resume(Simulation& sim) {
                                              saved_sensors_.at("grain_line_m").get<double>());
   sensors_->restore(saved_sensors_);
   sensors_->attach(sim, false);
+}
+
+void ImpactStage::leave(Simulation& sim) {
+  if (sensors_) sensors_->finish();
+  if (!probe_ || !start_packing_.is_object()) return;
+  const DepthPacking start = depth_packing_from_json(start_packing_), end = probe_(sim);
+  const std::vector<double> tops = marker_tops_now(sim.store(), markers_, comm_);
+  if (comm_.rank() != 0) return;
+  const Domain& d = sim.settings().domain;
+  const double pitch = sensor_pitch(sensor_settings_.value_or(SensorSettings{}), base_r_);
+  const SensorGeometry columns(d.lo[0], d.hi[0], d.lo[2], d.hi[2], pitch);
+  // The measurement region's columns: centres in the middle half.
+  int c0 = columns.columns(), c1 = 0;
+  for (int c = 0; c < columns.columns(); ++c) {
+    const double xc = 0.5 * (columns.x_edge(c) + columns.x_edge(c + 1)) - d.lo[0];
+    if (xc >= 0.25 * d.length(0) && xc <= 0.75 * d.length(0)) c0 = std::min(c0, c), c1 = std::max(c1, c + 1);
+  }
+  dilation_ = to_json(dilation_profile(start, end, base_r_));
+  dilation_["height_change"] = height_change(markers_, tops, columns.columns(), c0, c1, base_r_);
+  dilation_["start_packing"] = start_packing_;
+  dilation_["end_packing"] = to_json(end);
 }
 
 std::uint64_t ImpactStage::block_steps(const Simulation& sim) const {
@@ -216,6 +244,8 @@ nlohmann::json ImpactStage::state() const {
                       {"strip_movers", start_.strip_movers},
                       {"raft", start_.raft}};
   if (sensors_) j["sensors"] = sensors_->state();
+  if (start_packing_.is_object())
+    j["dilation_start"] = {{"packing", start_packing_}, {"markers", to_json(markers_)}};
   return j;
 }
 
@@ -228,6 +258,10 @@ void ImpactStage::restore(const nlohmann::json& j) {
   start_.strip_movers = j.at("strip_movers").get<std::int64_t>();
   start_.raft = j.at("raft").get<std::int64_t>();
   if (j.contains("sensors")) saved_sensors_ = j.at("sensors");
+  if (j.contains("dilation_start")) {
+    start_packing_ = j.at("dilation_start").at("packing");
+    markers_ = surface_markers_from_json(j.at("dilation_start").at("markers"));
+  }
 }
 
 }  // namespace sid

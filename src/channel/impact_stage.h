@@ -2,6 +2,7 @@
 // The impact run (the paper's experiment): the decks' start sequence, then stepping until the physics says
 // the run is over: the wave front has reached the far end and the lofted grains have landed (or a limit).
 // Piston movers leaving through the far end are removed and counted by the engine, as LIGGGHTS does.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include "core/species.h"
 #include "decomposition/communicator.h"
 #include "engine/stage.h"
+#include "sensors/dilation.h"
 #include "sensors/sensor_reducer.h"
 
 namespace sid {
@@ -41,9 +43,7 @@ class ImpactStage : public Stage {
   std::string name() const override { return "impact"; }
   void enter(Simulation& sim) override;
   void resume(Simulation& sim) override;
-  void leave(Simulation&) override {
-    if (sensors_) sensors_->finish();
-  }
+  void leave(Simulation& sim) override;
   std::uint64_t block_steps(const Simulation& sim) const override;
   bool done(Simulation& sim) override;
   double steps_left(std::uint64_t in_block) const override;
@@ -59,6 +59,12 @@ class ImpactStage : public Stage {
   double front_speed(double* stderr_out = nullptr) const;
   const ImpactStart& started() const { return start_; }
   double peak_kinetic() const { return peak_ke_; }
+  // The dilation probe (Voronoi packing per depth, collective; the app provides it: MPI and Voro++ live
+  // there). With one, the bed is measured at the start and at the end (dilation()).
+  using PackingProbe = std::function<DepthPacking(const Simulation&)>;
+  void set_packing_probe(PackingProbe probe) { probe_ = std::move(probe); }
+  // %drho(z), z_SD, dz and both packing profiles (rank 0; null without a probe or before the end).
+  const nlohmann::json& dilation() const { return dilation_; }
   SensorReducer* sensors() { return sensors_.get(); }
   const SensorReducer* sensors() const { return sensors_.get(); }
 
@@ -72,7 +78,11 @@ class ImpactStage : public Stage {
   std::unique_ptr<SensorReducer> sensors_;
   double wave_speed_ = 0;  // for the sampling interval: the faster of v0 and the bed's sound speed
   SensorQuanta quanta_;
-  nlohmann::json saved_sensors_;  // restored state, applied when resume() rebuilds the grid
+  nlohmann::json saved_sensors_;
+  PackingProbe probe_;
+  nlohmann::json start_packing_;  // DepthPacking at the start (every rank)
+  SurfaceMarkers markers_;        // rank 0 (every rank after a restore)
+  nlohmann::json dilation_;       // restored state, applied when resume() rebuilds the grid
   ImpactStart start_;
   std::vector<std::pair<double, double>> front_;
   double peak_ke_ = 0, last_ke_ = 0, t_now_ = 0, ke_quantum_ = 0;
