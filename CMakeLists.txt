@@ -135,6 +135,7 @@ add_library(sid_driver STATIC
   src/app/initial_conditions.cpp
   src/app/run_outputs.cpp
   src/app/impact_dilation.cpp
+  src/app/impact_assessment.cpp
   src/app/prepare_start.cpp
   src/app/prepare_outputs.cpp
 )

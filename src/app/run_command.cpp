@@ -7,6 +7,7 @@
 
 #include "app/command_errors.h"
 #include "app/exchange_setup.h"
+#include "app/impact_assessment.h"
 #include "app/impact_dilation.h"
 #include "app/initial_conditions.h"
 #include "app/run_outputs.h"
@@ -131,6 +132,8 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     nlohmann::json results = nlohmann::json::object();
     if (const auto* impact = dynamic_cast<const ImpactStage*>(stage.get())) {
       results = impact_summary(*impact);
+      const std::int64_t lost = cm.sum_all(static_cast<std::int64_t>(sim.counters().lost));
+      if (root) results["assessment"] = assess_impact(cfg, results, lost);
       if (impact->sensors() && root)
         write_sensors_file((out / "sensors.h5").string(), impact->sensors()->record(), cfg.impact->v0);
     }

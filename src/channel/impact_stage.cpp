@@ -224,11 +224,14 @@ std::string ImpactStage::status() const {
   if (front_.empty()) return {};
   char speed[64] = "";
   if (const double c = front_speed(); c > 0) std::snprintf(speed, sizeof speed, ", c_front %.3g m/s", c);
-  char sensed[64] = "";  // the sensors' arrival front (rank 0, where the progress line is printed)
-  if (sensors_ && sensors_->root())
-    std::snprintf(sensed, sizeof sensed, ", sensors at %.0f R",
-                  (sensors_->record().front_x() - x_lo_) / base_r_);
-  char buf[224];
+  char sensed[96] = "";  // the sensors' arrival front (rank 0, where the progress line is printed)
+  if (sensors_ && sensors_->root()) {
+    const int n = std::snprintf(sensed, sizeof sensed, ", sensors at %.0f R",
+                                (sensors_->record().front_x() - x_lo_) / base_r_);
+    if (const double cp = sensors_->record().c_p_now(); cp > 0 && n > 0)
+      std::snprintf(sensed + n, sizeof sensed - n, ", c_p %.3g m/s", cp);
+  }
+  char buf[256];
   std::snprintf(buf, sizeof buf, "front %.4g m (%.0f R)%s%s, free KE %.3g J", front_.back().second,
                 (front_.back().second - x_lo_) / base_r_, speed, sensed, last_ke_);
   return buf;

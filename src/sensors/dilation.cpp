@@ -45,6 +45,7 @@ DepthPacking finish_depth_packing(std::span<const std::int64_t> sums, const Dept
 
 nlohmann::json to_json(const DepthPacking& p) {
   return {{"surface_m", p.surface},
+          {"floor_m", p.floor},
           {"bin_m", p.bin},
           {"depth_top_m", p.depth_top},
           {"phi", p.phi},

@@ -72,7 +72,10 @@ nlohmann::json SensorRecord::results() const {
                           {"sd", v.size() > 1 ? std::sqrt(s / static_cast<double>(v.size() - 1)) : 0.0},
                           {"rows", v.size()}};
   };
+  int big = 0;  // sensors whose mean overlap went beyond 1 % R (the small-strain validity line)
+  for (const SensorDetector& d : det_) big += d.delta_m > 0.01 * base_r_;
   return {{"sensor_pitch_m", geo_.pitch()},
+          {"overlaps_above_1pct_R", det_.empty() ? 0.0 : static_cast<double>(big) / det_.size()},
           {"columns", geo_.columns()},
           {"rows", geo_.rows()},
           {"grain_line_m", geo_.grain_line()},
@@ -85,6 +88,15 @@ nlohmann::json SensorRecord::results() const {
           {"region", region_json()},
           {"blast_loading", to_json(blast_loading(*this))},
           {"wavefront_angle", to_json(wavefront_angle(*this))}};
+}
+
+double SensorRecord::c_p_now() const {
+  std::vector<double> v;
+  for (int r = 0; r < geo_.rows(); ++r)
+    if (const SpeedFit f = row_fit(r, set_.cp_range, false); f.ok()) v.push_back(f.speed);
+  double m = 0;
+  for (double a : v) m += a;
+  return v.empty() ? 0.0 : m / static_cast<double>(v.size());
 }
 
 nlohmann::json SensorRecord::region_json() const {

@@ -38,6 +38,8 @@ class SensorRecord {
   // Everything the grid says about the wave: per-row speed fits, the measurement region's profiles, the
   // blast-loading zone, the wavefront angle (sensors/wave_profiles.h).
   nlohmann::json results() const;
+  // The current c_p estimate: the mean over rows of the fits so far (0 before 3 columns have peaked).
+  double c_p_now() const;
 
   nlohmann::json state() const;  // the detectors, for a stop checkpoint
   void restore(const nlohmann::json& j);
