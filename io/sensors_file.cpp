@@ -58,6 +58,7 @@ void write_sensors_file(const std::string& path, const SensorRecord& sensors, do
   number_attr(f, "format_version", 1);
   text_attr(f, "frame", "x along the channel from the piston wall, y across (periodic), z up");
   number_attr(f, "piston_speed_m_per_s", v0);
+  number_attr(f, "base_radius_m", sensors.base_radius());  // R of the first species: the _over_R unit
   number_attr(f, "sample_every_steps", static_cast<double>(sensors.every()));
   const hid_t grid = need_id(H5Gcreate2(f, "grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "grid");
   std::vector<double> xe, ze;
