@@ -555,6 +555,15 @@ void read_sensors(const toml::table& root, const std::string& path, RunConfig& c
     if (!(*p > 0 && *p <= 1)) r.fail("prominence", "must lie in (0, 1]");
     s.detect.prominence = *p;
   }
+  if (auto v = r.numbers("series_x_R", 0)) {
+    for (double x : *v)
+      if (x < 0) r.fail("series_x_R", "positions along the channel from the piston wall, in R: must be >= 0");
+    s.series_x_R = *v;
+  }
+  if (auto e = r.integer("series_every")) {
+    if (*e < 1) r.fail("series_every", "must be >= 1 (keep every n-th sample)");
+    s.series_every = static_cast<int>(*e);
+  }
   for (const char* key : {"cw_range_R", "cp_range_R"})
     if (auto v = r.numbers(key, 2)) {
       if (!((*v)[0] >= 0 && (*v)[1] > (*v)[0])) r.fail(key, "must be [from, to] with 0 <= from < to");
@@ -749,6 +758,12 @@ std::string config_echo(const RunConfig& c) {
       st.insert("prominence", m.detect.prominence);
       st.insert("cw_range_R", toml::array{m.cw_range[0], m.cw_range[1]});
       st.insert("cp_range_R", toml::array{m.cp_range[0], m.cp_range[1]});
+      if (!m.series_x_R.empty()) {
+        toml::array xs;
+        for (double x : m.series_x_R) xs.push_back(x);
+        st.insert("series_x_R", xs);
+        st.insert("series_every", m.series_every);
+      }
     }
     root.insert("sensors", st);
   }

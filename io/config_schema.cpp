@@ -43,6 +43,10 @@ std::vector<SchemaEntry> experiment_schema() {
        "measure the dilation: Voronoi packing per depth at the start and the end (%drho(z), z_SD, dz)"},
       {"sensors", "enabled", "bool", "-", "true",
        "measure the impact run with a sensor grid (docs/measurements.md)"},
+      {"sensors", "series_x_R", "float array", "R", "[]",
+       "columns (x / R from the piston wall) whose every depth row keeps a time series in sensors.h5 "
+       "/series"},
+      {"sensors", "series_every", "integer", "-", "1", "keep every n-th sample in the time series"},
       {"sensors", "pitch", "float", "m", "4 R",
        "sensor size: lateral columns and depth rows (the authors' 5 mm at R = 1.25 mm)"},
       {"sensors", "membership", "string", "-", "whole",

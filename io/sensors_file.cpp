@@ -91,6 +91,28 @@ void write_sensors_file(const std::string& path, const SensorRecord& sensors, do
   field("f_max_time", "s", [](const SensorDetector& d) { return d.f_max_time; });
   field("samples", "1", [](const SensorDetector& d) { return static_cast<double>(d.samples); });
   H5Gclose(s);
+  // The decimated time series: /series/column_<c> [sample][row][field], fields in the `fields` attribute.
+  if (!sensors.series_columns().empty()) {
+    const hid_t ts = need_id(H5Gcreate2(f, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "series");
+    std::string fields;
+    for (const char* name : SensorRecord::kSeriesFields)
+      fields += (fields.empty() ? "" : " ") + std::string(name);
+    text_attr(ts, "fields", fields);
+    for (std::size_t k = 0; k < sensors.series_columns().size(); ++k) {
+      const int c = sensors.series_columns()[k];
+      const std::vector<double>& v = sensors.series()[k];
+      const hsize_t per = static_cast<hsize_t>(g.rows()) * SensorRecord::kSeriesWidth;
+      const std::string name = "column_" + std::to_string(c);
+      dataset(ts, name.c_str(), v,
+              {per ? v.size() / per : 0, static_cast<hsize_t>(g.rows()), SensorRecord::kSeriesWidth},
+              "see fields");
+      const hid_t d = H5Dopen2(ts, name.c_str(), H5P_DEFAULT);
+      number_attr(d, "x_lo_m", g.x_edge(c));
+      number_attr(d, "x_hi_m", g.x_edge(c + 1));
+      H5Dclose(d);
+    }
+    H5Gclose(ts);
+  }
   need(H5Fclose(f), tmp);
   std::filesystem::rename(tmp, path);  // a reader never sees half a file
 }

@@ -27,16 +27,11 @@ nlohmann::json check(const std::string& what, double value, double limit, bool p
           {"note", note}};
 }
 
-// The measured bulk packing: the start's Voronoi profile over the region, weighted by cells.
+// The measured bulk packing: phi0 of the start's Voronoi cells as `sid prepare` defines it.
 double measured_phi0(const nlohmann::json& dilation) {
   if (!dilation.is_object() || !dilation.contains("start_packing")) return std::nan("");
-  const nlohmann::json& p = dilation["start_packing"];
-  double s = 0, n = 0;
-  for (std::size_t b = 0; b < p["phi"].size(); ++b) {
-    const double c = p["cells"][b].get<double>();
-    s += p["phi"][b].get<double>() * c, n += c;
-  }
-  return n > 0 ? s / n : std::nan("");
+  const double phi = dilation["start_packing"].value("bulk_phi0", 0.0);
+  return phi > 0 ? phi : std::nan("");
 }
 
 }  // namespace
@@ -79,7 +74,7 @@ nlohmann::json assess_impact(const RunConfig& cfg, const nlohmann::json& results
                       {"F_m_measured_N", r["F_m_N"]["mean"]}});
     }
   out["theory"] = {{"phi0_used", p.packing_fraction},
-                   {"phi0_from", std::isfinite(phi) ? "the start's Voronoi cells (measurement region)"
+                   {"phi0_from", std::isfinite(phi) ? "the start's Voronoi cells (as sid prepare's phi0)"
                                                     : "0.59 (not measured)"},
                    {"F_m3d_N", pr.F_m3d},
                    {"F_m3d_range_N",

@@ -23,7 +23,9 @@ DepthPacking measure_depth_packing(const Simulation& sim, MPI_Comm comm, double 
                            d.length(0) * d.length(1) * d.length(2) * 4.0);
   std::vector<std::int64_t> sums = depth_packing_sums(sim.store(), vor.volume, l);
   cm.sum(sums);
-  return finish_depth_packing(sums, l);
+  DepthPacking p = finish_depth_packing(sums, l);
+  p.bulk_phi0 = vor.profile.phi0;
+  return p;
 }
 
 }  // namespace sid

@@ -33,7 +33,7 @@ std::vector<std::int64_t> depth_packing_sums(const ParticleStore& s, std::span<c
 }
 
 DepthPacking finish_depth_packing(std::span<const std::int64_t> sums, const DepthPackingLayout& l) {
-  DepthPacking p{l.surface, l.floor, l.bin, {}, {}, {}};
+  DepthPacking p{l.surface, l.floor, l.bin, 0, {}, {}, {}};
   for (int b = 0; b < l.bins; ++b) {
     p.depth_top.push_back(b * l.bin);
     const std::int64_t vc = sums[3 * b + 1];
@@ -44,18 +44,15 @@ DepthPacking finish_depth_packing(std::span<const std::int64_t> sums, const Dept
 }
 
 nlohmann::json to_json(const DepthPacking& p) {
-  return {{"surface_m", p.surface},
-          {"floor_m", p.floor},
-          {"bin_m", p.bin},
-          {"depth_top_m", p.depth_top},
-          {"phi", p.phi},
-          {"cells", p.count}};
+  return {{"surface_m", p.surface},     {"floor_m", p.floor}, {"bin_m", p.bin},
+          {"depth_top_m", p.depth_top}, {"phi", p.phi},       {"cells", p.count}};
 }
 
 DepthPacking depth_packing_from_json(const nlohmann::json& j) {
   return {j.at("surface_m").get<double>(),
           j.at("floor_m").get<double>(),
           j.at("bin_m").get<double>(),
+          j.value("bulk_phi0", 0.0),
           j.at("depth_top_m").get<std::vector<double>>(),
           j.at("phi").get<std::vector<double>>(),
           j.at("cells").get<std::vector<std::int64_t>>()};

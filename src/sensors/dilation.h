@@ -31,6 +31,7 @@ std::vector<std::int64_t> depth_packing_sums(const ParticleStore& s, std::span<c
 
 struct DepthPacking {
   double surface = 0, floor = 0, bin = 0;
+  double bulk_phi0 = 0;  // the bed's phi0 as `sid prepare` reports it (surface and floor layers left out)
   std::vector<double> depth_top, phi;  // per bin: the top's depth below the surface (m), sum Vs / sum Vc
   std::vector<std::int64_t> count;
 };

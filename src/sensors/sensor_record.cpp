@@ -12,11 +12,35 @@ SensorRecord::SensorRecord(const SensorGeometry& g, const SensorSettings& set, d
                            std::uint64_t every, double interval_s)
     : geo_(g), set_(set), base_r_(base_radius), every_(every), interval_(interval_s) {
   det_.assign(static_cast<std::size_t>(geo_.sensors()), SensorDetector{});
+  for (double x : set_.series_x_R) {
+    const int c = static_cast<int>(std::floor(x * base_r_ / geo_.pitch()));
+    if (geo_.columns() > 0) series_cols_.push_back(std::clamp(c, 0, geo_.columns() - 1));
+  }
+  series_.assign(series_cols_.size(), {});
 }
 
 void SensorRecord::add(double t, const std::vector<SensorSample>& all) {
   const std::size_t n = std::min(all.size(), det_.size());
   for (std::size_t k = 0; k < n; ++k) det_[k].add(t, all[k], set_.detect);
+  if (!series_cols_.empty() && added_ % std::max(1, set_.series_every) == 0 && n == det_.size())
+    for (std::size_t k = 0; k < series_cols_.size(); ++k)
+      for (int r = 0; r < geo_.rows(); ++r) {
+        const SensorSample& a = all[series_cols_[k] * geo_.rows() + r];
+        const double row[kSeriesWidth] = {t,
+                                          static_cast<double>(a.count),
+                                          a.force_abs,
+                                          a.force[0],
+                                          a.force[2],
+                                          a.velocity[0],
+                                          a.velocity[2],
+                                          a.overlap,
+                                          a.stress[0],
+                                          a.stress[2],
+                                          a.stress[4],
+                                          a.coordination};
+        series_[k].insert(series_[k].end(), row, row + kSeriesWidth);
+      }
+  ++added_;
 }
 
 void SensorRecord::finish() {
@@ -118,6 +142,7 @@ void SensorRecord::restore(const nlohmann::json& d) {
   if (d.size() != det_.size())
     throw std::invalid_argument("the checkpoint's sensor grid differs from this one");
   for (std::size_t k = 0; k < det_.size(); ++k) det_[k] = SensorDetector::from_json(d[k]);
+  added_ = det_.empty() ? 0 : det_.front().samples;
 }
 
 }  // namespace sid

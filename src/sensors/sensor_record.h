@@ -41,8 +41,19 @@ class SensorRecord {
   // The current c_p estimate: the mean over rows of the fits so far (0 before 3 columns have peaked).
   double c_p_now() const;
 
+  // The decimated time series of the chosen columns ([sensors] series_x_R): per column, per kept sample,
+  // per row the values of kSeriesFields.
+  static constexpr const char* kSeriesFields[] = {
+      "t_s",         "count",     "force_abs_N",     "force_x_N",       "force_z_N",       "v_x_m_per_s",
+      "v_z_m_per_s", "overlap_m", "stress_xx_Pa_m3", "stress_zz_Pa_m3", "stress_xz_Pa_m3", "coordination"};
+  static constexpr int kSeriesWidth = 12;
+  const std::vector<int>& series_columns() const { return series_cols_; }
+  const std::vector<std::vector<double>>& series() const { return series_; }  // [column][sample][row][field]
+
   nlohmann::json state() const;  // the detectors, for a stop checkpoint
   void restore(const nlohmann::json& j);
+  nlohmann::json series_state() const { return series_; }
+  void restore_series(const nlohmann::json& j) { series_ = j.get<std::vector<std::vector<double>>>(); }
 
  private:
   nlohmann::json region_json() const;
@@ -53,6 +64,9 @@ class SensorRecord {
   std::uint64_t every_ = 1;
   double interval_ = 0;
   std::vector<SensorDetector> det_;
+  std::vector<int> series_cols_;
+  std::vector<std::vector<double>> series_;
+  int added_ = 0;  // samples seen (the decimation counter; restored with the detectors' sample count)
 };
 
 }  // namespace sid

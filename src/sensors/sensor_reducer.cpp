@@ -90,13 +90,15 @@ void SensorReducer::finish() {
 nlohmann::json SensorReducer::state() const {
   return {{"t0", t0_},
           {"grain_line_m", geo_.grain_line()},
-          {"detectors", root_ ? record_.state() : nlohmann::json::array()}};
+          {"detectors", root_ ? record_.state() : nlohmann::json::array()},
+          {"series", root_ ? record_.series_state() : nlohmann::json::array()}};
 }
 
 void SensorReducer::restore(const nlohmann::json& j) {
   t0_ = j.at("t0").get<double>();
   if (!root_) return;
   record_.restore(j.at("detectors"));
+  if (j.contains("series")) record_.restore_series(j.at("series"));
 }
 
 }  // namespace sid

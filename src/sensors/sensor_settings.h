@@ -1,6 +1,7 @@
 #pragma once
 // What a [sensors] table sets (docs/measurements.md): the grid, its sampling and the wave detectors.
 #include <cstdint>
+#include <vector>
 
 namespace sid {
 
@@ -24,6 +25,8 @@ struct SensorSettings {
   DetectorSettings detect;
   double cw_range[2] = {6, 46};    // column centres (x - x_lo) / R of the c_w fit (the authors' bins 2..12)
   double cp_range[2] = {78, 158};  // ... of the c_p fit (bins 20..40)
+  std::vector<double> series_x_R;  // columns (x / R from x_lo) whose every row keeps a time series
+  int series_every = 1;            // ... of every n-th sample (decimation)
 };
 
 // The sensor size: the given pitch, or 4 R of the base grain (the authors' 5 mm at R = 1.25 mm).
