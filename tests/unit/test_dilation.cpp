@@ -80,7 +80,9 @@ TEST(SurfaceMarkers, TopGrainsPerColumnAndTheirHeightChange) {
   const SurfaceMarkers m = pick_surface_markers(s, g, comm, 20);
   ASSERT_EQ(m.id.size(), 23u);
   for (std::size_t k = 0; k < m.id.size(); ++k) {
-    if (m.column[k] == 0) EXPECT_GE(m.id[k], 6);  // the 20 highest of column 0: ids 6..25
+    if (m.column[k] == 0) {
+      EXPECT_GE(m.id[k], 6);  // the 20 highest of column 0: ids 6..25
+    }
   }
   // Column 0 sinks by 1 mm, except one marker thrown 50 mm up (an outlier); column 1 rises by 0.5 mm.
   for (std::size_t i = 0; i < s.n_owned(); ++i) s.x[i][2] += s.x[i][0] < 0.004 ? -1e-3 : 0.5e-3;
