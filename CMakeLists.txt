@@ -55,6 +55,8 @@ add_library(sid_sensors STATIC
   src/sensors/wave_fits.cpp
   src/sensors/sensor_record.cpp
   src/sensors/sensor_reducer.cpp
+  src/sensors/grain_frame.cpp
+  src/sensors/frame_sensors.cpp
   src/analysis/slice_packing.cpp
 )
 target_link_libraries(sid_sensors PUBLIC sid_engine)
@@ -89,6 +91,7 @@ add_library(sid_io STATIC
   io/liggghts_dump.cpp
   io/summary.cpp
   io/liggghts_export.cpp
+  io/post_dump.cpp
 )
 target_link_libraries(sid_io PUBLIC sid_engine sid_channel sid_sensors tomlplusplus::tomlplusplus
                               nlohmann_json::nlohmann_json)
@@ -132,6 +135,7 @@ add_library(sid_driver STATIC
   src/app/start_state.cpp
   src/app/initial_conditions.cpp
   src/app/run_outputs.cpp
+  src/app/post_dumps.cpp
   src/app/prepare_start.cpp
   src/app/prepare_outputs.cpp
 )
@@ -140,7 +144,7 @@ target_link_libraries(sid_driver PUBLIC sid_parallel sid_io sid_channel sid_sens
                                         MPI::MPI_CXX)
 
 add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp
-               src/app/prepare_command.cpp)
+               src/app/prepare_command.cpp src/app/measure_command.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(sid PRIVATE sid_driver sid_parallel sid_io sid_channel sid_sensors sid_engine sid_theory
                               MPI::MPI_CXX)

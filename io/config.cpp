@@ -564,6 +564,28 @@ void read_sensors(const toml::table& root, const std::string& path, RunConfig& c
   if (enabled) c.sensors = s;
 }
 
+void read_post(const toml::table& root, const std::string& path, RunConfig& c) {
+  const toml::table* t = sub_table(root, "post", path);
+  if (!t) return;
+  TableReader r(*t, "post", path);
+  PostSettings p;
+  if (auto e = r.integer("every")) {
+    if (*e < 0) r.fail("every", "must be >= 0");
+    p.every = static_cast<std::uint64_t>(*e);
+  }
+  if (auto f = r.string("frame")) {
+    if (*f != "sid" && *f != "authors")
+      r.fail("frame", "must be \"sid\" (x length, y width) or \"authors\" (x width, y length)");
+    p.axes = post_axes_from(*f);
+  }
+  r.finish();
+  if (p.every == 0 && !c.sensors)
+    r.fail("every",
+           "missing value: without a sensor grid ([impact] with [sensors]) the steps between dumps "
+           "must be given");
+  c.post = p;
+}
+
 // Exactly one source of particles, and a box for a generator.
 void check_particle_source(const std::string& path, const RunConfig& c) {
   if (c.generate && !c.initial.empty())
@@ -610,13 +632,13 @@ RunConfig load_config(const std::string& path) {
   } catch (const std::exception& e) {
     throw ConfigError(path + ": cannot read: " + e.what());
   }
-  const std::set<std::string> known = {"domain", "species", "interaction", "run",    "generate",
-                                       "set",    "prepare", "impact",      "sensors"};
+  const std::set<std::string> known = {"domain", "species", "interaction", "run",     "generate",
+                                       "set",    "prepare", "impact",      "sensors", "post"};
   for (const auto& [k, v] : root)
     if (!known.count(std::string(k.str())))
       throw ConfigError(where(path, k.source()) + ": " + std::string(k.str()) +
                         ": unknown table or key at top level (tables: domain, species, interaction, run, "
-                        "generate, set, prepare, impact, sensors)");
+                        "generate, set, prepare, impact, sensors, post)");
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
 
   read_species(root, path, c);
@@ -627,6 +649,7 @@ RunConfig load_config(const std::string& path) {
   read_prepare(root, path, base, c);
   read_impact(root, path, c);
   read_sensors(root, path, c);
+  read_post(root, path, c);
   check_particle_source(path, c);
   read_sets(root, path, c);
   return c;
@@ -749,6 +772,11 @@ std::string config_echo(const RunConfig& c) {
       st.insert("cp_range_R", toml::array{m.cp_range[0], m.cp_range[1]});
     }
     root.insert("sensors", st);
+  }
+  if (c.post) {
+    toml::table pt{{"frame", c.post->axes == PostAxes::kAuthors ? "authors" : "sid"}};
+    if (c.post->every > 0) pt.insert("every", static_cast<std::int64_t>(c.post->every));
+    root.insert("post", pt);
   }
   std::ostringstream o;
   o << "# sid effective configuration (defaults filled in), from " << c.path << "\n"

@@ -13,6 +13,7 @@
 #include "core/species.h"
 #include "engine/generators.h"
 #include "engine/simulation.h"
+#include "io/post_dump.h"
 #include "sensors/sensor_settings.h"
 
 namespace sid {
@@ -45,6 +46,7 @@ struct RunConfig {
   std::string checkpoint_initial;      // [run] initial names a sid checkpoint (.h5): full state, histories
   std::uint64_t checkpoint_every = 0;  // steps between checkpoints (0 = only on a signal and at the end)
   int checkpoint_keep = 2;             // checkpoints kept in checkpoints/
+  std::optional<PostSettings> post;    // the decks' dump pair ([post]; off without the table)
   std::vector<SetOp> sets;
   std::string final_dump = "final.dump";
   double impact_speed = 0;           // 0 = automatic

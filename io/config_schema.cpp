@@ -21,7 +21,7 @@ std::string per_preset(double FillRecipe::*field) {
 }
 }  // namespace
 
-// The wave experiment's tables: [impact] and its [sensors].
+// The wave experiment's tables: [impact], its [sensors] and the decks' dump pair [post].
 std::vector<SchemaEntry> experiment_schema() {
   return {
       {"impact", "v0", "float", "m/s", "10",
@@ -57,6 +57,11 @@ std::vector<SchemaEntry> experiment_schema() {
        "column centres (x - x_lo) / R of the c_w fit (the authors' bins 2..12)"},
       {"sensors", "cp_range_R", "float[2]", "R", "[78, 158]",
        "column centres of the c_p fit (the authors' bins 20..40)"},
+      {"post", "every", "integer", "-", "the sensors' sampling interval",
+       "steps between the decks' dump pair post/dump<N>.post + post_computes/dump_computes<N>.post "
+       "(docs/measurements.md); an impact run also writes the start of the impact (the time origin)"},
+      {"post", "frame", "string", "-", "sid",
+       "sid: x length, y width; authors: the decks' axes (x width, y length), for their MATLAB"},
   };
 }
 

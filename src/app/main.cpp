@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/measure_command.h"
 #include "app/packing_command.h"
 #include "app/predict_command.h"
 #include "app/prepare_command.h"
@@ -55,6 +56,9 @@ int main(int argc, char** argv) {
   sid::PackingCommandOptions pko;
   CLI::App* packing = sid::add_packing_subcommand(app, pko);
 
+  sid::MeasureOptions mo;
+  CLI::App* measure = sid::add_measure_subcommand(app, mo);
+
   int rc = 0;
   try {
     app.parse(argc, argv);
@@ -67,6 +71,8 @@ int main(int argc, char** argv) {
     std::cout << sid::schema_text();
   } else if (*prepare) {
     rc = sid::prepare_command(pp, MPI_COMM_WORLD);
+  } else if (*measure) {
+    rc = sid::measure_command(mo);
   } else if (*packing) {
     rc = sid::packing_command(pko);
   } else if (*predict) {

@@ -8,6 +8,7 @@
 #include "app/command_errors.h"
 #include "app/exchange_setup.h"
 #include "app/initial_conditions.h"
+#include "app/post_dumps.h"
 #include "app/run_outputs.h"
 #include "app/start_state.h"
 #include "channel/impact_stage.h"
@@ -92,6 +93,12 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     const std::unique_ptr<Stage> stage = run_stage(cfg, sim, cm);
     runner.add_stage(*stage);
     outputs.schedule(runner);
+    std::unique_ptr<PostDumps> post;  // the decks' dump pair ([post])
+    if (cfg.post) {
+      auto* impact = dynamic_cast<ImpactStage*>(stage.get());
+      post = std::make_unique<PostDumps>(out, post_dump_every(*cfg.post, impact), cfg.post->axes, cm);
+      post->schedule(sim, runner, impact);
+    }
     if (resuming && cfg.impact) {  // inside the experiment where it stopped (a timed run needs only the step)
       const auto x = nlohmann::json::parse(start.meta.extra_json, nullptr, false);
       try {

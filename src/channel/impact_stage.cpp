@@ -68,6 +68,13 @@ double wave_front_x(const Simulation& sim, Communicator& comm, double v_front) {
   return comm.max_all(front);
 }
 
+SensorQuanta impact_sensor_quanta(const Species& s0, double v0) {
+  // Sensor sums in quanta of 2^-40 of a wave-scale force (Hertz at 1 % R overlap) and of v0.
+  const double e_eq = s0.youngs_modulus / (2.0 * (1.0 - s0.poisson_ratio * s0.poisson_ratio));
+  const double k_hertz = 4.0 / 3.0 * e_eq * std::sqrt(0.5 * s0.radius);
+  return sensor_quanta(s0.radius, k_hertz * std::pow(0.01 * s0.radius, 1.5), std::max(v0, 1.0));
+}
+
 ImpactStage::ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communicator& comm,
                          const std::vector<Species>& species, std::uint64_t step_limit,
                          std::optional<SensorSettings> sensors)
@@ -96,10 +103,7 @@ ImpactStage::ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communic
   const double c0 = theory::sound_speed_at_depth(s0.youngs_modulus, s0.poisson_ratio, s0.density, s0.radius,
                                                  0.6, g, d.length(2));
   wave_speed_ = std::max(spec.v0, c0);
-  // Sensor sums in quanta of 2^-40 of a wave-scale force (Hertz at 1 % R overlap) and of v0.
-  const double e_eq = s0.youngs_modulus / (2.0 * (1.0 - s0.poisson_ratio * s0.poisson_ratio));
-  const double k_hertz = 4.0 / 3.0 * e_eq * std::sqrt(0.5 * s0.radius);
-  quanta_ = sensor_quanta(s0.radius, k_hertz * std::pow(0.01 * s0.radius, 1.5), std::max(spec.v0, 1.0));
+  quanta_ = impact_sensor_quanta(s0, spec.v0);
   // A base grain at v0 holds ~5e12 quanta: 600k of them fit in 63 bits; resolution far below any threshold.
   const double m_base = 4.0 / 3.0 * M_PI * std::pow(base_radius, 3) * density_.front();
   ke_quantum_ = 1e-13 * m_base * spec.v0 * spec.v0;
@@ -112,6 +116,13 @@ void ImpactStage::enter(Simulation& sim) {
     sensors_ = std::make_unique<SensorReducer>(sim, *sensor_settings_, base_r_, wave_speed_, quanta_);
     sensors_->attach(sim);
   }
+  if (on_start_) on_start_(sim);
+}
+
+std::uint64_t ImpactStage::sensor_every() const {
+  if (!sensor_settings_) return 0;
+  if (sensor_settings_->every > 0) return sensor_settings_->every;
+  return sensor_sampling_steps(sensor_pitch(*sensor_settings_, base_r_), wave_speed_, dt_);
 }
 
 void ImpactStage::resume(Simulation& sim) {

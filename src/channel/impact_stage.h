@@ -2,6 +2,7 @@
 // The impact run (the paper's experiment): the decks' start sequence, then stepping until the physics says
 // the run is over: the wave front has reached the far end and the lofted grains have landed (or a limit).
 // Piston movers leaving through the far end are removed and counted by the engine, as LIGGGHTS does.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,6 +33,10 @@ double free_kinetic_energy(const Simulation& sim, Communicator& comm, double qua
 // The wave front, as the farthest free grain (from the piston face) moving faster than v_front.
 double wave_front_x(const Simulation& sim, Communicator& comm, double v_front);
 
+// The sensors' fixed-point quanta of an impact run: 2^-40 of a wave-scale force (Hertz of the base species
+// at 1 % R overlap) and of max(v0, 1 m/s). `sid measure` uses the same ones offline.
+SensorQuanta impact_sensor_quanta(const Species& base, double v0);
+
 class ImpactStage : public Stage {
  public:
   // `sensors`: the sensor grid measuring the wave (none without).
@@ -60,6 +65,11 @@ class ImpactStage : public Stage {
   const ImpactStart& started() const { return start_; }
   double peak_kinetic() const { return peak_ke_; }
   SensorReducer* sensors() { return sensors_.get(); }
+  // The sensors' sampling interval in steps ([sensors] every, or from the physics as the reducer picks it).
+  std::uint64_t sensor_every() const;
+  // Called at the end of the start sequence (the time origin of the wave), on every rank: outputs that
+  // want the start state (the post dumps' origin frame). Not called when a run resumes.
+  void on_start(std::function<void(Simulation&)> hook) { on_start_ = std::move(hook); }
   const SensorReducer* sensors() const { return sensors_.get(); }
 
  private:
@@ -77,6 +87,7 @@ class ImpactStage : public Stage {
   std::vector<std::pair<double, double>> front_;
   double peak_ke_ = 0, last_ke_ = 0, t_now_ = 0, ke_quantum_ = 0;
   std::string reason_;
+  std::function<void(Simulation&)> on_start_;
 };
 
 }  // namespace sid

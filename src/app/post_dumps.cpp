@@ -1,0 +1,43 @@
+#include "app/post_dumps.h"
+
+#include <stdexcept>
+
+namespace sid {
+
+PostDumps::PostDumps(std::filesystem::path dir, std::uint64_t every, PostAxes axes, Communicator& comm)
+    : dir_(std::move(dir)), every_(every), axes_(axes), comm_(comm) {
+  if (every_ == 0) throw std::invalid_argument("[post] every must be > 0");
+}
+
+void PostDumps::schedule(Simulation& sim, Runner& runner, ImpactStage* impact) {
+  // The force pass's contacts give stress/atom's pair part and the local dump; the write after the step
+  // takes the end-of-step velocities (LIGGGHTS evaluates both computes at dump time, after the step).
+  sim.add_contact_observer(every_, [this](const Simulation& s, const std::vector<ContactRecord>& records) {
+    pending_ = step_contacts(s, records);
+  });
+  runner.every(every_, [this](Simulation& s) {
+    write(s, pending_);
+    pending_ = StepContacts{};
+  });
+  // The impact's start state, the time origin: its contacts evaluated again at the same positions.
+  if (impact) impact->on_start([this](Simulation& s) { write(s, step_contacts(s, s.contacts_now())); });
+}
+
+void PostDumps::write(const Simulation& sim, const StepContacts& contacts) {
+  const GrainFrame mine = local_grain_frame(sim, contacts);
+  GrainFrame all = mine;
+  all.grains = comm_.gather(mine.grains);
+  all.contacts = comm_.gather(mine.contacts);
+  if (comm_.rank() != 0) return;
+  merge_contacts(all);
+  write_post_pair(dir_.string(), all, axes_);
+}
+
+std::uint64_t post_dump_every(const PostSettings& p, const ImpactStage* impact) {
+  if (p.every > 0) return p.every;
+  const std::uint64_t e = impact ? impact->sensor_every() : 0;
+  if (e == 0) throw std::invalid_argument("[post] every: give it (no sensor grid to take it from)");
+  return e;
+}
+
+}  // namespace sid

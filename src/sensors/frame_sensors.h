@@ -1,0 +1,40 @@
+#pragma once
+// The sensor grid fed offline from a series of grain frames (`sid measure`): the same SensorRecord, grid
+// rule and per-grain sums as the in-situ reducer, so the same samples give the same results. The first frame
+// is the origin (the start of the impact): it sets the grain line and t = 0 and is not a sample, as the
+// in-situ grid is built at the start and samples the steps after it.
+#include <cstdint>
+
+#include "core/particle_store.h"
+#include "sensors/grain_frame.h"
+#include "sensors/sensor_grid.h"
+#include "sensors/sensor_record.h"
+
+namespace sid {
+
+// A frame as the reducer sees the end of a step: owned grains (x, v, f, radius, mass) and their contact
+// sums, the pair virial W = -(stress/atom) - m v (x) v, the overlap sum and count from the contacts.
+void frame_to_store(const GrainFrame& f, ParticleStore& store, GrainContactSums& sums);
+
+// The grain line of a frame, as SensorReducer's (8 R surface cells over the box).
+double frame_grain_line(const GrainFrame& f, double base_radius);
+
+class FrameSensors {
+ public:
+  // `every`: the steps between samples, reported with the results.
+  FrameSensors(const GrainFrame& origin, const SensorSettings& set, double base_radius, SensorQuanta q,
+               std::uint64_t every);
+  // One sample at t seconds since the origin.
+  void add(const GrainFrame& f, double t);
+  void finish() { record_.finish(); }
+  const SensorRecord& record() const { return record_; }
+
+ private:
+  SensorSettings set_;
+  SensorQuanta q_;
+  double width_ = 0;
+  SensorGeometry geo_;
+  SensorRecord record_;
+};
+
+}  // namespace sid

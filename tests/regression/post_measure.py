@@ -1,0 +1,174 @@
+#!/usr/bin/python3
+"""The decks' dump pair and `sid measure` (issue 11, item 4) on a small impact (160 R x 6 R x 12 R bed):
+  - [post] writes post/dump<N>.post and post_computes/dump_computes<N>.post with exactly the authors' column
+    headers (their in.shock decks), at the start of the impact and on the sensors' sampling steps;
+  - stress/atom in the dump against an independent sum: the pair virial from the local dump's overlaps and
+    the positions (Hertz normal force of the base material, the tangential part dropped: trace only);
+  - `sid measure` on those dumps gives the in-situ sensors.h5's per-sensor peak_time, arrival_time and sample
+    counts exactly (the same samples) and c_p per row within 1 %;
+  - 2 ranks write the same bytes as 1 rank, and a stopped + resumed run writes the same files;
+  - the authors' frame (x width, y length) measured with --frame authors gives the same sensors.
+usage: post_measure.py SID WORKDIR"""
+import filecmp
+import glob
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from sidtest import ENV  # noqa: E402
+
+SID, WORK = sys.argv[1], os.path.abspath(sys.argv[2])
+shutil.rmtree(WORK, ignore_errors=True)
+os.makedirs(WORK)
+os.chdir(WORK)
+R, V0, G, EVERY = 1.25e-3, 12.0, 9.81, 125
+ok = True
+
+
+def check(name, good, detail=""):
+    global ok
+    print(f"{'ok' if good else 'FAIL'}: {name} {detail}")
+    ok &= bool(good)
+
+
+def sid(*args, ranks=1, check_rc=True):
+    cmd = ([SID] if ranks == 1 else ["mpirun", "--oversubscribe", "-np", str(ranks), SID]) + list(args)
+    p = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
+    if check_rc and p.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(cmd)} -> {p.returncode}\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
+    return p
+
+
+open("bed.toml", "w").write(f'[domain]\ngravity = {G}\n[prepare]\npreset = "medium"\n'
+                            f'size_in_radii = [160, 6, 12]\n[run]\nprogress_seconds = 60\n')
+sid("prepare", "bed.toml", "-q")
+
+
+def impact_config(name, frame="sid"):
+    open(name + ".toml", "w").write(
+        f'[domain]\ngravity = {G}\n[interaction]\nrestitution = 0.55\n[run]\ninitial = "bed/bed.h5"\n'
+        f'timestep = 1e-6\nprogress_seconds = 0.2\n[impact]\nv0 = {V0}\nmax_time = 0.0175\n'
+        f'[sensors]\nevery = {EVERY}\n[post]\nevery = {EVERY}\nframe = "{frame}"\n')
+
+
+impact_config("straight")
+sid("run", "straight.toml", "-q")
+steps = sorted(int(os.path.basename(p)[4:-5]) for p in glob.glob("straight/post/dump*.post"))
+locs = sorted(int(os.path.basename(p)[13:-5]) for p in glob.glob("straight/post_computes/dump_computes*.post"))
+check("a dump pair per output step", steps == locs and len(steps) > 20, f"({len(steps)} steps)")
+check("the origin frame, then the sampling steps", all(s % EVERY == 0 for s in steps[1:]) and
+      steps[0] % EVERY != 0 and steps[1] - steps[0] < EVERY, f"(first {steps[:3]})")
+
+# The authors' headers (piston_impacts/*/in.shock: dump custom + dump local of pair/gran/local).
+head = open(f"straight/post/dump{steps[5]}.post").read().split("\n")
+check("dump custom: the authors' 9 header lines and columns",
+      head[0] == "ITEM: TIMESTEP" and head[2] == "ITEM: NUMBER OF ATOMS" and head[4].startswith("ITEM: BOX BOUNDS")
+      and head[8].split() == ("ITEM: ATOMS id type x y z vx vy vz radius fx fy fz mass c_stressed[1] "
+                              "c_stressed[2] c_stressed[3] c_stressed[4] c_stressed[5] c_stressed[6]").split())
+ids = [int(l.split()[0]) for l in head[9:] if l.strip()]
+check("... grains sorted by id, ids 1..N", ids == list(range(1, len(ids) + 1)), f"({len(ids)} grains)")
+lhead = open(f"straight/post_computes/dump_computes{steps[5]}.post").read().split("\n")
+check("dump local: the authors' columns", lhead[2] == "ITEM: NUMBER OF ENTRIES" and
+      lhead[8].split() == "ITEM: ENTRIES c_deltas[1] c_deltas[2] c_deltas[4]".split())
+
+# stress/atom against the contacts: the trace of the pair virial of each grain, sum over its contacts of
+# 1/2 |x_i - x_j| F_n (normal force only; the tangential force is perpendicular to the branch vector) with
+# F_n = Hertz 4/3 E* sqrt(R* delta) delta + damping; the damping and tangential parts make it approximate,
+# so compare the bed's total, -(sum trace stress) - sum m v.v against sum d F_hertz, on the first sample
+# (the bed still at rest but near the piston: damping small), within 5 %.
+a = np.loadtxt(f"straight/post/dump{steps[1]}.post", skiprows=9)
+c = np.loadtxt(f"straight/post_computes/dump_computes{steps[1]}.post", skiprows=9, ndmin=2)
+pos = {int(r[0]): r[2:5] for r in a}
+E, NU = 5e6, 0.2  # the base material
+e_star = E / (2 * (1 - NU * NU))
+ylo, yhi = map(float, open(f"straight/post/dump{steps[1]}.post").read().split("\n")[6].split())
+width = yhi - ylo
+virial_hertz = 0.0
+for i, j, d in c:
+    dx = pos[int(i)] - pos[int(j)]
+    dx[1] -= width * round(dx[1] / width)
+    dist = np.linalg.norm(dx)
+    r_eff = R / 2
+    virial_hertz += dist * 4.0 / 3.0 * e_star * np.sqrt(r_eff * d) * d
+m, v, s = a[:, 12], a[:, 5:8], a[:, 13:16]
+virial_dump = -s.sum() - (m[:, None] * v * v).sum()
+check("stress/atom: the bed's pair virial trace matches the local dump's Hertz forces within 5 %",
+      abs(virial_dump - virial_hertz) < 0.05 * abs(virial_hertz),
+      f"(dump {virial_dump:.4g}, from overlaps {virial_hertz:.4g} J)")
+
+# sid measure on those dumps: the in-situ sensors on the same samples.
+sid("measure", "straight.toml", "--dumps", "straight", "-o", "measured", "-q")
+ins, off = h5py.File("straight/sensors.h5", "r"), h5py.File("measured/sensors.h5", "r")
+for name in ("peak_time", "arrival_time", "samples"):
+    same = np.array_equal(ins["sensors"][name][()], off["sensors"][name][()])
+    seen = int((ins["sensors"][name][()] >= 0).sum()) if name != "samples" else ins["sensors"][name][()].max()
+    check(f"sid measure: per-sensor {name} equal to the in-situ sensors.h5", same, f"({seen} seen)")
+check("... the same grid", np.array_equal(ins["grid"]["z_edges"][()], off["grid"]["z_edges"][()]) and
+      np.array_equal(ins["grid"]["x_edges"][()], off["grid"]["x_edges"][()]))
+s_in = json.load(open("straight/summary.json"))["sensors"]
+s_off = json.load(open("measured/summary.json"))["sensors"]
+check("summary.json sensors: the same layout", s_in.keys() == s_off.keys() and
+      all(a.keys() == b.keys() for a, b in zip(s_in["per_row"], s_off["per_row"])))
+cp_in = [r["c_p"]["speed_m_per_s"] for r in s_in["per_row"]]
+cp_off = [r["c_p"]["speed_m_per_s"] for r in s_off["per_row"]]
+check("c_p per row within 1 %", all(abs(a - b) <= 0.01 * abs(a) for a, b in zip(cp_in, cp_off)) and
+      all(r["c_p"]["points"] >= 3 for r in s_in["per_row"]),
+      f"(in situ {', '.join(f'{x:.3f}' for x in cp_in)}; offline {', '.join(f'{x:.3f}' for x in cp_off)} m/s)")
+
+# Without the local dumps: contacts from positions and radii.
+shutil.copytree("straight/post", "nolocal/post")
+sid("measure", "straight.toml", "--dumps", "nolocal", "-o", "measured_nolocal", "-q")
+nl = h5py.File("measured_nolocal/sensors.h5", "r")
+check("... without the local dumps (overlaps from positions): the same peak and arrival times",
+      np.array_equal(nl["sensors"]["peak_time"][()], ins["sensors"]["peak_time"][()]) and
+      np.array_equal(nl["sensors"]["arrival_time"][()], ins["sensors"]["arrival_time"][()]))
+d_in, d_nl = ins["sensors"]["delta_m"][()], nl["sensors"]["delta_m"][()]
+check("... and delta_m within 1e-9 R", np.abs(d_in - d_nl).max() < 1e-9 * R, f"(max diff {np.abs(d_in - d_nl).max():.2g} m)")
+
+
+def same_files(a, b):
+    fa = sorted(os.path.relpath(p, a) for p in glob.glob(f"{a}/post*/*.post"))
+    fb = sorted(os.path.relpath(p, b) for p in glob.glob(f"{b}/post*/*.post"))
+    return fa == fb and all(filecmp.cmp(f"{a}/{f}", f"{b}/{f}", shallow=False) for f in fa), len(fa)
+
+
+# Two ranks: the same bytes.
+impact_config("np2")
+sid("run", "np2.toml", "-q", ranks=2)
+same, n = same_files("straight", "np2")
+check("2 ranks write the same bytes as 1 rank", same, f"({n} files)")
+
+# Stop and resume: the same files.
+impact_config("stopped")
+proc = subprocess.Popen([SID, "run", "stopped.toml"], env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                        text=True)
+for line in proc.stdout:
+    if "front" in line:
+        break
+proc.send_signal(signal.SIGTERM)
+proc.communicate(timeout=300)
+check("SIGTERM -> checkpoint (exit 75)", proc.returncode == 75, f"(exit {proc.returncode})")
+if proc.returncode == 75:
+    sid("run", "--resume", "stopped", "-q")
+    same, n = same_files("straight", "stopped")
+    check("... resumed: the same dump pairs as the straight run", same, f"({n} files)")
+
+# The authors' axes: written swapped, measured back with --frame authors.
+impact_config("authors", frame="authors")
+sid("run", "authors.toml", "-q")
+ah = open(f"authors/post/dump{steps[5]}.post").read().split("\n")
+check("authors' frame: x the periodic width, y the length", ah[4] == "ITEM: BOX BOUNDS pp ff fm" and
+      ah[6].split() == head[5].split(), f"({ah[4]!r}, y: {ah[6]!r})")
+sid("measure", "authors.toml", "--dumps", "authors", "-o", "measured_authors", "-q")
+au = h5py.File("measured_authors/sensors.h5", "r")
+check("... sid measure (frame from [post]) gives the in-situ peak times",
+      np.array_equal(au["sensors"]["peak_time"][()], ins["sensors"]["peak_time"][()]))
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
