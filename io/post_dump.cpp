@@ -53,8 +53,8 @@ class DumpReader {
   }
   std::string line(const char* expecting) {
     std::string s;
-    if (!std::getline(in_, s)) fail(std::string("file ends; expected ") + expecting);
     ++line_no_;
+    if (!std::getline(in_, s)) fail(std::string("file ends; expected ") + expecting);
     if (!s.empty() && s.back() == '\r') s.pop_back();
     return s;
   }

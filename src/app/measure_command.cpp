@@ -85,8 +85,7 @@ int measure(const MeasureOptions& o) {
       ++from_positions;
     }
     // As the in-situ grid: time since the start, both as step x dt.
-    const double t = static_cast<double>(steps[k]) * dt - static_cast<double>(t0_step) * dt;
-    sensors.add(f, t);
+    sensors.add(f, time_since_step(steps[k], t0_step, dt));
   }
   sensors.finish();
 

@@ -19,8 +19,17 @@ void PostDumps::schedule(Simulation& sim, Runner& runner, ImpactStage* impact) {
     write(s, pending_);
     pending_ = StepContacts{};
   });
-  // The impact's start state, the time origin: its contacts evaluated again at the same positions.
-  if (impact) impact->on_start([this](Simulation& s) { write(s, step_contacts(s, s.contacts_now())); });
+  if (!impact) return;
+  // The impact's start state, the time origin: the start sequence's one step is the next step taken (a
+  // resumed run never calls on_start, so what its observer keeps is unused).
+  sim.add_contact_observer_at(sim.counters().step + 1,
+                              [this](const Simulation& s, const std::vector<ContactRecord>& records) {
+                                origin_ = step_contacts(s, records);
+                              });
+  impact->on_start([this](Simulation& s) {
+    write(s, origin_);
+    origin_ = StepContacts{};
+  });
 }
 
 void PostDumps::write(const Simulation& sim, const StepContacts& contacts) {
@@ -28,8 +37,9 @@ void PostDumps::write(const Simulation& sim, const StepContacts& contacts) {
   GrainFrame all = mine;
   all.grains = comm_.gather(mine.grains);
   all.contacts = comm_.gather(mine.contacts);
+  std::vector<MoverVirial> movers = comm_.gather(contacts.movers);
   if (comm_.rank() != 0) return;
-  merge_contacts(all);
+  merge_frame(all, std::move(movers));
   write_post_pair(dir_.string(), all, axes_);
 }
 

@@ -32,6 +32,7 @@ class PostDumps {
   PostAxes axes_;
   Communicator& comm_;
   StepContacts pending_;  // of the step being completed (its force pass), written after the step
+  StepContacts origin_;   // of the impact's start step
 };
 
 // [post] every, or the sensors' sampling interval when it is 0 (needs an impact with sensors).

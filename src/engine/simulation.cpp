@@ -333,13 +333,13 @@ void Simulation::step() {
   lap(timers_, Phase::kBeforeForce, t);
   const std::uint64_t next = c_.step + 1;
   bool record = false;
-  for (const Observer& o : observers_) record |= next % o.every == 0;
+  for (const Observer& o : observers_) record |= o.due(next);
   compute_forces(true, record);
   c_.stale_springs += c_.last.stale_springs;
   t = Clock::now();
   if (record)
     for (const Observer& o : observers_)
-      if (next % o.every == 0) o.fn(*this, contacts_.records);
+      if (o.due(next)) o.fn(*this, contacts_.records);
   lap(timers_, Phase::kObservers, t);
   const std::size_t m = store_.n_owned();
   for (std::size_t i = 0; i < m; ++i) {

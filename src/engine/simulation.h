@@ -116,7 +116,11 @@ class Simulation {
   void add_before_force(std::function<void(Simulation&)> hook) { before_force_.push_back(std::move(hook)); }
   void add_after_step(std::function<void(const Simulation&)> hook) { after_step_.push_back(std::move(hook)); }
   void add_contact_observer(std::uint64_t every, ContactObserver observer) {
-    observers_.push_back({every == 0 ? 1 : every, std::move(observer)});
+    observers_.push_back({every == 0 ? 1 : every, 0, std::move(observer)});
+  }
+  // The same for the force pass of one step only (the step number being completed).
+  void add_contact_observer_at(std::uint64_t step, ContactObserver observer) {
+    observers_.push_back({0, step, std::move(observer)});
   }
   const PhaseTimers& timers() const { return timers_; }
   // The contacts of the current state as the next force pass would record them (pairs, movers, walls, in pass
@@ -174,8 +178,10 @@ class Simulation {
   std::vector<std::function<void(Simulation&)>> before_force_;
   std::vector<std::function<void(const Simulation&)>> after_step_;
   struct Observer {
-    std::uint64_t every;
+    std::uint64_t every;  // 0: only at step `at`
+    std::uint64_t at;
     ContactObserver fn;
+    bool due(std::uint64_t step) const { return every ? step % every == 0 : step == at; }
   };
   std::vector<Observer> observers_;
   ContactBuffer contacts_;                  // the recorded contacts of the current step

@@ -6,6 +6,12 @@
 
 namespace sid {
 
+namespace {
+bool force_free(const GrainState& g) {
+  return g.f[0] == 0 && g.f[1] == 0 && g.f[2] == 0;
+}
+}  // namespace
+
 void frame_to_store(const GrainFrame& f, ParticleStore& store, GrainContactSums& sums) {
   store = ParticleStore();
   store.reserve(f.grains.size());
@@ -25,12 +31,16 @@ void frame_to_store(const GrainFrame& f, ParticleStore& store, GrainContactSums&
                                std::to_string(id) + ", not in the frame");
     return static_cast<std::size_t>(it - ids.begin());
   };
-  for (const GrainContact& c : f.contacts)
-    for (const std::int64_t id : {c.id1, c.id2}) {
-      const std::size_t k = index_of(id);
+  for (const GrainContact& c : f.contacts) {
+    const std::size_t k1 = index_of(c.id1), k2 = index_of(c.id2);
+    // Two force-free grains (frozen: fix freeze zeroes the force) exert nothing on each other: sid's force
+    // pass skips such pairs, LIGGGHTS lists the frozen raft's inner contacts. Neither counts, as in situ.
+    if (force_free(f.grains[k1]) && force_free(f.grains[k2])) continue;
+    for (const std::size_t k : {k1, k2}) {
       sums.overlap_sum[k] += c.delta;
       ++sums.contacts[k];
     }
+  }
   for (std::size_t k = 0; k < f.grains.size(); ++k) {
     const GrainState& g = f.grains[k];
     const Vec3& v = g.v;
@@ -48,6 +58,14 @@ double frame_grain_line(const GrainFrame& f, double base_radius) {
   no_contacts.contacts.clear();
   frame_to_store(no_contacts, s, unused);
   return grain_line_from_cells(surface_cell_tops(s, f.lo[0], f.hi[0], f.lo[1], f.hi[1], 8.0 * base_radius));
+}
+
+double time_since_step(std::uint64_t step, std::uint64_t t0_step, double dt) {
+  // The engine's time is step * dt and the reducer's origin another such product: stored, so that no
+  // contraction into an FMA changes the last bit of their difference.
+  const volatile double now = static_cast<double>(step) * dt;
+  const volatile double origin = static_cast<double>(t0_step) * dt;
+  return now - origin;
 }
 
 FrameSensors::FrameSensors(const GrainFrame& origin, const SensorSettings& set, double base_radius,

@@ -13,11 +13,16 @@
 namespace sid {
 
 // A frame as the reducer sees the end of a step: owned grains (x, v, f, radius, mass) and their contact
-// sums, the pair virial W = -(stress/atom) - m v (x) v, the overlap sum and count from the contacts.
+// sums, the pair virial W = -(stress/atom) - m v (x) v, the overlap sum and count from the contacts (those
+// between two force-free, i.e. frozen, grains left out: sid's force pass never evaluates them).
 void frame_to_store(const GrainFrame& f, ParticleStore& store, GrainContactSums& sums);
 
 // The grain line of a frame, as SensorReducer's (8 R surface cells over the box).
 double frame_grain_line(const GrainFrame& f, double base_radius);
+
+// Seconds since the step t0_step, rounded as the in-situ grid has it: both step x dt, then the difference
+// (each product rounded on its own, never fused into one multiply-add).
+double time_since_step(std::uint64_t step, std::uint64_t t0_step, double dt);
 
 class FrameSensors {
  public:

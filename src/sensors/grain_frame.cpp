@@ -94,10 +94,16 @@ StepContacts step_contacts(const Simulation& sim, const std::vector<ContactRecor
     const Vec3& b = c.branch;
     const Vec3& fi = c.force_i;
     const double w[6] = {b[0] * fi[0], b[1] * fi[1], b[2] * fi[2], b[0] * fi[1], b[0] * fi[2], b[1] * fi[2]};
-    for (const std::int32_t k : {c.i, c.j})
-      if (static_cast<std::size_t>(k) < n)
-        for (int a = 0; a < 6; ++a) out.virial[k][a] += 0.5 * w[a];
     const std::int64_t id_i = s.id[c.i], id_j = s.id[c.j];
+    for (const std::int32_t k : {c.i, c.j}) {
+      if (s.mover(k)) {
+        MoverVirial m{s.id[k], k == c.i ? id_j : id_i, {}};
+        for (int a = 0; a < 6; ++a) m.w[a] = 0.5 * w[a];
+        out.movers.push_back(m);
+      } else if (static_cast<std::size_t>(k) < n) {
+        for (int a = 0; a < 6; ++a) out.virial[k][a] += 0.5 * w[a];
+      }
+    }
     out.contacts.push_back({std::min(id_i, id_j), std::max(id_i, id_j), c.overlap});
   }
   return out;
@@ -133,7 +139,7 @@ GrainFrame local_grain_frame(const Simulation& sim, const StepContacts& c) {
   return f;
 }
 
-void merge_contacts(GrainFrame& f) {
+void merge_frame(GrainFrame& f, std::vector<MoverVirial> movers) {
   std::sort(f.grains.begin(), f.grains.end(),
             [](const GrainState& a, const GrainState& b) { return a.id < b.id; });
   auto less = [](const GrainContact& a, const GrainContact& b) {
@@ -147,6 +153,15 @@ void merge_contacts(GrainFrame& f) {
                                  return a.id1 == b.id1 && a.id2 == b.id2;
                                }),
                    f.contacts.end());
+  std::sort(movers.begin(), movers.end(), [](const MoverVirial& a, const MoverVirial& b) {
+    return a.id != b.id ? a.id < b.id : a.partner < b.partner;
+  });
+  for (const MoverVirial& m : movers) {
+    const auto it = std::lower_bound(f.grains.begin(), f.grains.end(), m.id,
+                                     [](const GrainState& g, std::int64_t id) { return g.id < id; });
+    if (it == f.grains.end() || it->id != m.id) continue;  // a mover already removed
+    for (int a = 0; a < 6; ++a) it->stress[a] -= m.w[a];
+  }
 }
 
 }  // namespace sid

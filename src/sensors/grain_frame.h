@@ -48,17 +48,25 @@ class Simulation;
 // What a force pass's contacts give this rank's owned grains: the pair part of stress/atom (LIGGGHTS'
 // ev_tally_xyz: half of (x_i - x_j) (x) F_i to each side, xx yy zz xy xz yz) and every particle-particle
 // contact with an owned side (one seen from two ranks or through two copies appears more than once:
-// merge_contacts dedupes after a gather). Wall contacts do not enter stress/atom, as in LIGGGHTS 3.8.0
+// merge_frame dedupes after a gather). Wall contacts do not enter stress/atom, as in LIGGGHTS 3.8.0
 // (fix wall/gran adds no per-atom virial; docs/measurements.md).
+// A kinematic mover's contacts are recorded once, on the rank owning the free grain, where the mover may be
+// a ghost: its half of the virial travels by id and is added on rank 0 (merge_frame), in a fixed order.
+struct MoverVirial {
+  std::int64_t id = 0, partner = 0;
+  std::array<double, 6> w{};
+};
 struct StepContacts {
   std::vector<std::array<double, 6>> virial;  // per owned grain (store order)
   std::vector<GrainContact> contacts;
+  std::vector<MoverVirial> movers;
 };
 StepContacts step_contacts(const Simulation& sim, const std::vector<ContactRecord>& records);
 // This rank's part of a frame now (owned grains, store order): stress/atom -(m v (x) v + W) from the current
 // velocities and the step's virial.
 GrainFrame local_grain_frame(const Simulation& sim, const StepContacts& c);
-// Sorts grains by id and contacts by (id1, id2), each pair once.
-void merge_contacts(GrainFrame& f);
+// The gathered frame on rank 0: grains sorted by id, contacts by (id1, id2) each pair once, the movers'
+// virial halves subtracted from their stress/atom.
+void merge_frame(GrainFrame& f, std::vector<MoverVirial> movers);
 
 }  // namespace sid

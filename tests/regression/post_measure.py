@@ -73,35 +73,38 @@ check("dump custom: the authors' 9 header lines and columns",
       and head[8].split() == ("ITEM: ATOMS id type x y z vx vy vz radius fx fy fz mass c_stressed[1] "
                               "c_stressed[2] c_stressed[3] c_stressed[4] c_stressed[5] c_stressed[6]").split())
 ids = [int(l.split()[0]) for l in head[9:] if l.strip()]
-check("... grains sorted by id, ids 1..N", ids == list(range(1, len(ids) + 1)), f"({len(ids)} grains)")
+check("... grains sorted by id, each once", ids == sorted(set(ids)) and ids[0] >= 1, f"({len(ids)} grains)")
 lhead = open(f"straight/post_computes/dump_computes{steps[5]}.post").read().split("\n")
 check("dump local: the authors' columns", lhead[2] == "ITEM: NUMBER OF ENTRIES" and
       lhead[8].split() == "ITEM: ENTRIES c_deltas[1] c_deltas[2] c_deltas[4]".split())
 
-# stress/atom against the contacts: the trace of the pair virial of each grain, sum over its contacts of
-# 1/2 |x_i - x_j| F_n (normal force only; the tangential force is perpendicular to the branch vector) with
-# F_n = Hertz 4/3 E* sqrt(R* delta) delta + damping; the damping and tangential parts make it approximate,
-# so compare the bed's total, -(sum trace stress) - sum m v.v against sum d F_hertz, on the first sample
-# (the bed still at rest but near the piston: damping small), within 5 %.
+# stress/atom against an independent sum: per grain far from the piston (the bed at rest, so the damping is
+# negligible), the trace of the pair virial is sum over its contacts of 1/2 |x_i - x_j| F_n (the tangential
+# force is perpendicular to the branch vector), F_n = 4/3 E* sqrt(R* delta) delta (Hertz, the base material),
+# from the local dump's overlaps and the positions. Frozen raft grains feel no pair force: not compared.
 a = np.loadtxt(f"straight/post/dump{steps[1]}.post", skiprows=9)
 c = np.loadtxt(f"straight/post_computes/dump_computes{steps[1]}.post", skiprows=9, ndmin=2)
-pos = {int(r[0]): r[2:5] for r in a}
-E, NU = 5e6, 0.2  # the base material
-e_star = E / (2 * (1 - NU * NU))
 ylo, yhi = map(float, open(f"straight/post/dump{steps[1]}.post").read().split("\n")[6].split())
 width = yhi - ylo
-virial_hertz = 0.0
+row = {int(r[0]): r for r in a}
+E, NU = 5e6, 0.2
+e_star = E / (2 * (1 - NU * NU))
+trace = {i: 0.0 for i in row}
 for i, j, d in c:
-    dx = pos[int(i)] - pos[int(j)]
+    dx = row[int(i)][2:5] - row[int(j)][2:5]
     dx[1] -= width * round(dx[1] / width)
-    dist = np.linalg.norm(dx)
-    r_eff = R / 2
-    virial_hertz += dist * 4.0 / 3.0 * e_star * np.sqrt(r_eff * d) * d
-m, v, s = a[:, 12], a[:, 5:8], a[:, 13:16]
-virial_dump = -s.sum() - (m[:, None] * v * v).sum()
-check("stress/atom: the bed's pair virial trace matches the local dump's Hertz forces within 5 %",
-      abs(virial_dump - virial_hertz) < 0.05 * abs(virial_hertz),
-      f"(dump {virial_dump:.4g}, from overlaps {virial_hertz:.4g} J)")
+    w = 0.5 * np.linalg.norm(dx) * 4.0 / 3.0 * e_star * np.sqrt(R / 2 * d) * d
+    trace[int(i)] += w
+    trace[int(j)] += w
+worst, n = 0.0, 0
+for i, r in row.items():
+    if r[2] < 40 * R or not np.any(r[9:12]) or trace[i] == 0:
+        continue
+    dump_trace = -r[13:16].sum() - r[12] * (r[5:8] ** 2).sum()
+    worst = max(worst, abs(dump_trace - trace[i]) / trace[i])
+    n += 1
+check("stress/atom: per grain, the pair virial's trace = the local dump's Hertz forces within 1 %",
+      n > 500 and worst < 0.01, f"({n} grains, worst {100 * worst:.2g} %)")
 
 # sid measure on those dumps: the in-situ sensors on the same samples.
 sid("measure", "straight.toml", "--dumps", "straight", "-o", "measured", "-q")
