@@ -80,20 +80,22 @@ check("dump local: the authors' columns", lhead[2] == "ITEM: NUMBER OF ENTRIES" 
 
 # stress/atom against an independent sum: per grain far from the piston (the bed at rest, so the damping is
 # negligible), the trace of the pair virial is sum over its contacts of 1/2 |x_i - x_j| F_n (the tangential
-# force is perpendicular to the branch vector), F_n = 4/3 E* sqrt(R* delta) delta (Hertz, the base material),
-# from the local dump's overlaps and the positions. Frozen raft grains feel no pair force: not compared.
+# force is perpendicular to the branch vector), F_n = 4/3 E* sqrt(R* delta) delta - k_c pi (R delta - delta^2/4)
+# (Hertz and SJKR cohesion of the base material, PHYSICS.md 2.2-2.3), from the local dump's overlaps and the
+# positions. Frozen raft grains feel no pair force: not compared.
 a = np.loadtxt(f"straight/post/dump{steps[1]}.post", skiprows=9)
 c = np.loadtxt(f"straight/post_computes/dump_computes{steps[1]}.post", skiprows=9, ndmin=2)
 ylo, yhi = map(float, open(f"straight/post/dump{steps[1]}.post").read().split("\n")[6].split())
 width = yhi - ylo
 row = {int(r[0]): r for r in a}
-E, NU = 5e6, 0.2
+E, NU, KC = 5e6, 0.2, 1000.0
 e_star = E / (2 * (1 - NU * NU))
 trace = {i: 0.0 for i in row}
 for i, j, d in c:
     dx = row[int(i)][2:5] - row[int(j)][2:5]
     dx[1] -= width * round(dx[1] / width)
-    w = 0.5 * np.linalg.norm(dx) * 4.0 / 3.0 * e_star * np.sqrt(R / 2 * d) * d
+    fn = 4.0 / 3.0 * e_star * np.sqrt(R / 2 * d) * d - KC * np.pi * (R * d - d * d / 4)
+    w = 0.5 * np.linalg.norm(dx) * fn
     trace[int(i)] += w
     trace[int(j)] += w
 worst, n = 0.0, 0
@@ -103,8 +105,8 @@ for i, r in row.items():
     dump_trace = -r[13:16].sum() - r[12] * (r[5:8] ** 2).sum()
     worst = max(worst, abs(dump_trace - trace[i]) / trace[i])
     n += 1
-check("stress/atom: per grain, the pair virial's trace = the local dump's Hertz forces within 1 %",
-      n > 500 and worst < 0.01, f"({n} grains, worst {100 * worst:.2g} %)")
+check("stress/atom: per grain, the pair virial's trace = the local dump's Hertz + SJKR forces within 0.1 %",
+      n > 500 and worst < 1e-3, f"({n} grains, worst {100 * worst:.2g} %)")
 
 # sid measure on those dumps: the in-situ sensors on the same samples.
 sid("measure", "straight.toml", "--dumps", "straight", "-o", "measured", "-q")
@@ -173,5 +175,36 @@ sid("measure", "authors.toml", "--dumps", "authors", "-o", "measured_authors", "
 au = h5py.File("measured_authors/sensors.h5", "r")
 check("... sid measure (frame from [post]) gives the in-situ peak times",
       np.array_equal(au["sensors"]["peak_time"][()], ins["sensors"]["peak_time"][()]))
+
+# Any code's dumps: the authors' files rewritten as LIGGGHTS writes them (6 significant digits, grains in
+# processor order, contact sides in neighbour-list order): the same sensors up to that rounding.
+rng = np.random.default_rng(7)
+
+
+def liggghts_text(src, dst, shuffle_pairs):
+    lines = open(src).read().split("\n")
+    body = [l.split() for l in lines[9:] if l.strip()]
+    rng.shuffle(body)
+    out = []
+    for cols in body:
+        if shuffle_pairs and rng.random() < 0.5:
+            cols[0], cols[1] = cols[1], cols[0]
+        out.append(" ".join(f"{float(x):g}" for x in cols) + " ")
+    os.makedirs(os.path.dirname(dst), exist_ok=True)
+    open(dst, "w").write("\n".join(lines[:9] + out) + "\n")
+
+
+for p in glob.glob("authors/post/*.post"):
+    liggghts_text(p, p.replace("authors/", "lig/"), False)
+for p in glob.glob("authors/post_computes/*.post"):
+    liggghts_text(p, p.replace("authors/", "lig/"), True)
+sid("measure", "straight.toml", "--dumps", "lig", "--frame", "authors", "-o", "measured_lig", "-q")
+lg = h5py.File("measured_lig/sensors.h5", "r")
+pt_in, pt_lg = ins["sensors"]["peak_time"][()], lg["sensors"]["peak_time"][()]
+same = (pt_in == pt_lg).mean()
+cp_lg = [r["c_p"]["speed_m_per_s"] for r in json.load(open("measured_lig/summary.json"))["sensors"]["per_row"]]
+check("LIGGGHTS-style text (6 digits, any order): peak times of most sensors and c_p per row within 1 %",
+      same > 0.9 and all(abs(a - b) <= 0.01 * abs(a) for a, b in zip(cp_in, cp_lg)),
+      f"({100 * same:.0f} % of sensors the same peak time; c_p {', '.join(f'{x:.3f}' for x in cp_lg)} m/s)")
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
