@@ -104,21 +104,27 @@ class DumpReader {
     return at;
   }
   void values(std::vector<double>& v) {
+    if (tokens_) tokens_->resize(v.size());
     std::istringstream ls(line("a data line"));
     for (std::size_t k = 0; k < v.size(); ++k) {
       std::string tok;
       if (!(ls >> tok))
         fail("short line: " + std::to_string(k) + " of " + std::to_string(v.size()) + " columns");
+      if (tokens_) (*tokens_)[k] = tok;
       char* end = nullptr;
       v[k] = std::strtod(tok.c_str(), &end);
       if (end == tok.c_str() || *end != '\0') fail("not a number: \"" + tok + "\"");
     }
   }
 
+  // Keep the text of each value too (ids must be written exactly).
+  void keep_tokens(std::vector<std::string>* t) { tokens_ = t; }
+
  private:
   std::string path_;
   std::ifstream in_;
   int line_no_ = 0;
+  std::vector<std::string>* tokens_ = nullptr;
 };
 
 int find_col(const std::map<std::string, int>& at, std::initializer_list<const char*> names) {
@@ -251,9 +257,17 @@ std::vector<GrainContact> read_post_contacts(const std::string& path, std::uint6
   if (c1 < 0 || c2 < 0 || cd < 0)
     r.fail("cannot tell the id1 id2 delta columns (name them, or write exactly three in that order)");
   std::vector<double> v(order.size());
+  std::vector<std::string> tokens;
+  r.keep_tokens(&tokens);
   std::vector<GrainContact> out(n);
   for (std::size_t k = 0; k < n; ++k) {
     r.values(v);
+    // LIGGGHTS prints a local compute's ids with %g: from 1000000 on, 6 digits lose the id.
+    for (const int c : {c1, c2})
+      if (tokens[c].find_first_of("eE") != std::string::npos)
+        r.fail("id \"" + tokens[c] +
+               "\" in exponent notation: the digits of the id are lost; write them exactly "
+               "(LIGGGHTS: dump_modify <dump-id> format \"%.0f %.0f %.17g\")");
     const std::int64_t a = id_value(v[c1], r), b = id_value(v[c2], r);
     if (a == b) r.fail("a contact of grain " + std::to_string(a) + " with itself");
     out[k] = {std::min(a, b), std::max(a, b), v[cd]};

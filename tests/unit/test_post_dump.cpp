@@ -209,6 +209,17 @@ TEST(PostDump, MalformedFilesGiveTheLine) {
   EXPECT_NE(error_of(p.string()).find("bad.post:5: a triclinic"), std::string::npos) << error_of(p.string());
   std::ofstream(p) << head << cols << good << good;
   EXPECT_NE(error_of(p.string()).find("grain id 1 appears twice"), std::string::npos) << error_of(p.string());
+  // A LIGGGHTS local dump of a large bed: %g ids.
+  std::ofstream(p)
+      << "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS ff pp fm\n0 1\n0 1\n0 1\n"
+         "ITEM: ENTRIES c_deltas[1] c_deltas[2] c_deltas[4] \n1.23457e+06 17 1e-06 \n";
+  std::string e;
+  try {
+    read_post_contacts(p.string());
+  } catch (const std::exception& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("bad.post:10: id \"1.23457e+06\" in exponent notation"), std::string::npos) << e;
   fs::remove_all(d);
 }
 
