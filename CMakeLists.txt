@@ -54,6 +54,8 @@ add_library(sid_sensors STATIC
   src/sensors/wave_detectors.cpp
   src/sensors/wave_fits.cpp
   src/sensors/sensor_record.cpp
+  src/sensors/wave_profiles.cpp
+  src/sensors/dilation.cpp
   src/sensors/sensor_reducer.cpp
   src/sensors/grain_frame.cpp
   src/sensors/frame_sensors.cpp
@@ -136,6 +138,8 @@ add_library(sid_driver STATIC
   src/app/initial_conditions.cpp
   src/app/run_outputs.cpp
   src/app/post_dumps.cpp
+  src/app/impact_dilation.cpp
+  src/app/impact_assessment.cpp
   src/app/prepare_start.cpp
   src/app/prepare_outputs.cpp
 )

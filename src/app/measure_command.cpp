@@ -36,8 +36,8 @@ CLI::App* add_measure_subcommand(CLI::App& app, MeasureOptions& o) {
   cmd->add_option("--dt", o.dt, "time step (s) (default: the config's [run] timestep)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--t0-step", o.t0_step,
-                  "step of t = 0, the start of the impact (default: the first frame's; the authors' decks "
-                  "dump step 0 before their `run 1`, so their start is step 1)")
+                  "step of t = 0, the start of the impact, at or before the first frame (default: the "
+                  "first frame's: sid's and the decks' first dump is the start)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", o.quiet, "no summary line");
   return cmd;
@@ -63,23 +63,24 @@ int measure(const MeasureOptions& o) {
   if (steps.size() < 2)
     throw ConfigError(o.dumps +
                       ": needs at least two post/dump<N>.post files (the origin and a sample), found " +
-                      std::to_string(steps.size()));
+                      std::to_string(steps.size()) + " in " + (fs::path(o.dumps) / "post").string());
   const std::uint64_t t0_step = o.t0_step >= 0 ? static_cast<std::uint64_t>(o.t0_step) : steps.front();
-  if (t0_step > steps[1])
-    throw ConfigError("--t0-step " + std::to_string(t0_step) + " lies after the first sample (step " +
-                      std::to_string(steps[1]) + ")");
+  if (t0_step > steps.front())
+    throw ConfigError("--t0-step " + std::to_string(t0_step) + " lies after the first frame (step " +
+                      std::to_string(steps.front()) + "): no sample may come before t = 0");
   const Species& base = cfg.species.front();
   // The samples' interval as the in-situ grid reports it: the first gap (the decks may change it later).
   const std::uint64_t every = steps.size() > 2 ? steps[2] - steps[1] : steps[1] - steps[0];
   bool uniform = true;
   for (std::size_t k = 2; k < steps.size(); ++k) uniform &= steps[k] - steps[k - 1] == every;
 
-  // The first frame is the origin: the grid over the bed at the start, t = 0; not a sample.
+  // The first frame is the origin: the grid over the bed at the start, and the t = 0 sample.
   const GrainFrame origin = read_post_pair(o.dumps, steps.front(), axes);
-  FrameSensors sensors(origin, *cfg.sensors, base.radius, impact_sensor_quanta(base, cfg.impact->v0), every);
+  FrameSensors sensors(origin, *cfg.sensors, base.radius, impact_sensor_quanta(base, cfg.impact->v0), every,
+                       dt);
   std::size_t from_positions = 0;
-  for (std::size_t k = 1; k < steps.size(); ++k) {
-    GrainFrame f = read_post_pair(o.dumps, steps[k], axes);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    GrainFrame f = k == 0 ? origin : read_post_pair(o.dumps, steps[k], axes);
     if (!f.has_contacts) {  // no local dump: contacts from positions and radii
       f.contacts = contacts_from_positions(f);
       ++from_positions;
@@ -101,8 +102,8 @@ int measure(const MeasureOptions& o) {
       {"timestep_s", dt},
       {"origin_step", steps.front()},
       {"t0_step", t0_step},
-      {"samples", steps.size() - 1},
-      {"first_sample_step", steps[1]},
+      {"samples", steps.size()},
+      {"first_sample_step", steps.front()},
       {"last_sample_step", steps.back()},
       {"uniform_sampling", uniform},
       {"samples_with_contacts_from_positions", from_positions},
@@ -111,7 +112,7 @@ int measure(const MeasureOptions& o) {
   write_json_atomic((out / "summary.json").string(), summary);
   if (!o.quiet)
     std::printf("sid: measured %zu samples (steps %llu..%llu, t0 at step %llu) on %d x %d sensors -> %s\n",
-                steps.size() - 1, static_cast<unsigned long long>(steps[1]),
+                steps.size(), static_cast<unsigned long long>(steps.front()),
                 static_cast<unsigned long long>(steps.back()), static_cast<unsigned long long>(t0_step),
                 sensors.record().geometry().columns(), sensors.record().geometry().rows(),
                 out.string().c_str());

@@ -27,6 +27,9 @@ void PostDumps::schedule(Simulation& sim, Runner& runner, ImpactStage* impact) {
                                 origin_ = step_contacts(s, records);
                               });
   impact->on_start([this](Simulation& s) {
+    // The contacts and overlaps of the state as it stands, as the sensors' t = 0 sample reads them (the strip
+    // is kinematic now); stress/atom's pair part of the start step's own pass (rank-independent bits).
+    origin_.contacts = step_contacts(s, s.contacts_now()).contacts;
     write(s, origin_);
     origin_ = StepContacts{};
   });

@@ -7,6 +7,8 @@
 
 #include "app/command_errors.h"
 #include "app/exchange_setup.h"
+#include "app/impact_assessment.h"
+#include "app/impact_dilation.h"
 #include "app/initial_conditions.h"
 #include "app/post_dumps.h"
 #include "app/run_outputs.h"
@@ -35,9 +37,17 @@ int export_instead(const RunOptions& opt, const RunConfig& cfg, const Simulation
 }
 
 // The run's one stage: the impact experiment of an [impact] table, else [run] steps of plain stepping.
-std::unique_ptr<Stage> run_stage(const RunConfig& cfg, const Simulation& sim, Communicator& cm) {
+std::unique_ptr<Stage> run_stage(const RunConfig& cfg, const Simulation& sim, Communicator& cm,
+                                 MPI_Comm comm) {
   if (!cfg.impact) return std::make_unique<TimedStage>("run", sim, cfg.steps);
-  return std::make_unique<ImpactStage>(*cfg.impact, sim, cm, cfg.species, cfg.steps, cfg.sensors);
+  auto impact = std::make_unique<ImpactStage>(*cfg.impact, sim, cm, cfg.species, cfg.steps, cfg.sensors);
+  if (cfg.impact->dilation) {
+    const double r = cfg.species.front().radius;
+    const double bin = cfg.sensors ? sensor_pitch(*cfg.sensors, r) : 4.0 * r;  // the sensor rows
+    impact->set_packing_probe(
+        [comm, r, bin](const Simulation& s) { return measure_depth_packing(s, comm, r, bin); });
+  }
+  return impact;
 }
 
 }  // namespace
@@ -90,7 +100,7 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     }
     RunOutputs outputs(out, cfg, sim, *exchange, comm, resuming);
     Runner runner(sim, cm, RunnerOptions{quiet, cfg.progress_seconds});
-    const std::unique_ptr<Stage> stage = run_stage(cfg, sim, cm);
+    const std::unique_ptr<Stage> stage = run_stage(cfg, sim, cm, comm);
     runner.add_stage(*stage);
     outputs.schedule(runner);
     std::unique_ptr<PostDumps> post;  // the decks' dump pair ([post])
@@ -129,6 +139,8 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     nlohmann::json results = nlohmann::json::object();
     if (const auto* impact = dynamic_cast<const ImpactStage*>(stage.get())) {
       results = impact_summary(*impact);
+      const std::int64_t lost = cm.sum_all(static_cast<std::int64_t>(sim.counters().lost));
+      if (root) results["assessment"] = assess_impact(cfg, results, lost);
       if (impact->sensors() && root)
         write_sensors_file((out / "sensors.h5").string(), impact->sensors()->record(), cfg.impact->v0);
     }

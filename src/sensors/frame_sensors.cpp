@@ -69,11 +69,11 @@ double time_since_step(std::uint64_t step, std::uint64_t t0_step, double dt) {
 }
 
 FrameSensors::FrameSensors(const GrainFrame& origin, const SensorSettings& set, double base_radius,
-                           SensorQuanta q, std::uint64_t every)
+                           SensorQuanta q, std::uint64_t every, double dt)
     : set_(set), q_(q), width_(origin.hi[1] - origin.lo[1]) {
   geo_ = SensorGeometry(origin.lo[0], origin.hi[0], origin.lo[2], frame_grain_line(origin, base_radius),
                         sensor_pitch(set, base_radius));
-  record_ = SensorRecord(geo_, set, base_radius, every);
+  record_ = SensorRecord(geo_, set, base_radius, every, static_cast<double>(every) * dt);
 }
 
 void FrameSensors::add(const GrainFrame& f, double t) {

@@ -1,8 +1,8 @@
 #pragma once
 // The sensor grid fed offline from a series of grain frames (`sid measure`): the same SensorRecord, grid
 // rule and per-grain sums as the in-situ reducer, so the same samples give the same results. The first frame
-// is the origin (the start of the impact): it sets the grain line and t = 0 and is not a sample, as the
-// in-situ grid is built at the start and samples the steps after it.
+// is the origin (the start of the impact, the decks' first dump): it sets the grain line and is the t = 0
+// sample, as the in-situ grid is built and first sampled at the start.
 #include <cstdint>
 
 #include "core/particle_store.h"
@@ -26,9 +26,9 @@ double time_since_step(std::uint64_t step, std::uint64_t t0_step, double dt);
 
 class FrameSensors {
  public:
-  // `every`: the steps between samples, reported with the results.
+  // `every`: the steps between samples (of dt s), reported with the results.
   FrameSensors(const GrainFrame& origin, const SensorSettings& set, double base_radius, SensorQuanta q,
-               std::uint64_t every);
+               std::uint64_t every, double dt);
   // One sample at t seconds since the origin.
   void add(const GrainFrame& f, double t);
   void finish() { record_.finish(); }

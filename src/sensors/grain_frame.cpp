@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 #include "engine/simulation.h"
@@ -86,6 +87,7 @@ StepContacts step_contacts(const Simulation& sim, const std::vector<ContactRecor
   const ParticleStore& s = sim.store();
   const std::size_t n = s.n_owned();
   StepContacts out;
+  out.ids.assign(s.id.begin(), s.id.begin() + static_cast<std::ptrdiff_t>(n));
   out.virial.assign(n, std::array<double, 6>{});
   for (const ContactRecord& c : records) {
     if (c.j < 0) continue;  // a wall
@@ -118,7 +120,23 @@ GrainFrame local_grain_frame(const Simulation& sim, const StepContacts& c) {
   for (int a = 0; a < 3; ++a)  // a free top is the decks' shrink-wrapped "fm"
     f.bounds[a] = d.periodic[a] ? "pp" : (a == 2 && sim.settings().open_top ? "fm" : "ff");
   const std::size_t n = s.n_owned();
-  if (c.virial.size() != n) throw std::logic_error("post dump: the step's contacts are of another store");
+  // The step's virial per grain by id: the store may have been reordered since (a setup pass rebuilds).
+  std::vector<std::size_t> from(n);
+  const bool same_order = c.ids.size() == n && std::equal(c.ids.begin(), c.ids.end(), s.id.begin());
+  if (!same_order) {
+    std::vector<std::size_t> by_id(c.ids.size());
+    for (std::size_t k = 0; k < by_id.size(); ++k) by_id[k] = k;
+    std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return c.ids[a] < c.ids[b]; });
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto it = std::lower_bound(by_id.begin(), by_id.end(), s.id[i],
+                                       [&](std::size_t k, std::int64_t id) { return c.ids[k] < id; });
+      if (it == by_id.end() || c.ids[*it] != s.id[i])
+        throw std::logic_error("post dump: grain " + std::to_string(s.id[i]) + " not in the step's contacts");
+      from[i] = *it;
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) from[i] = i;
+  }
   f.grains.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     GrainState g;
@@ -131,7 +149,7 @@ GrainFrame local_grain_frame(const Simulation& sim, const StepContacts& c) {
     const double m = g.mass;  // m v v in sample_sensors' order of operations
     const double kin[6] = {m * v[0] * v[0], m * v[1] * v[1], m * v[2] * v[2],
                            m * v[0] * v[1], m * v[0] * v[2], m * v[1] * v[2]};
-    for (int a = 0; a < 6; ++a) g.stress[a] = -(kin[a] + c.virial[i][a]);
+    for (int a = 0; a < 6; ++a) g.stress[a] = -(kin[a] + c.virial[from[i]][a]);
     f.grains.push_back(g);
   }
   f.contacts = c.contacts;

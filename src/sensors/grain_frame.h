@@ -57,7 +57,8 @@ struct MoverVirial {
   std::array<double, 6> w{};
 };
 struct StepContacts {
-  std::vector<std::array<double, 6>> virial;  // per owned grain (store order)
+  std::vector<std::int64_t> ids;              // the owned grains then (a rebuild may reorder the store since)
+  std::vector<std::array<double, 6>> virial;  // per owned grain, in the order of ids
   std::vector<GrainContact> contacts;
   std::vector<MoverVirial> movers;
 };

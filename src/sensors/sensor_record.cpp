@@ -4,11 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sensors/wave_profiles.h"
+
 namespace sid {
 
 SensorRecord::SensorRecord(const SensorGeometry& g, const SensorSettings& set, double base_radius,
-                           std::uint64_t every)
-    : geo_(g), set_(set), base_r_(base_radius), every_(every) {
+                           std::uint64_t every, double interval_s)
+    : geo_(g), set_(set), base_r_(base_radius), every_(every), interval_(interval_s) {
   det_.assign(static_cast<std::size_t>(geo_.sensors()), SensorDetector{});
 }
 
@@ -70,15 +72,40 @@ nlohmann::json SensorRecord::results() const {
                           {"sd", v.size() > 1 ? std::sqrt(s / static_cast<double>(v.size() - 1)) : 0.0},
                           {"rows", v.size()}};
   };
+  int big = 0;  // sensors whose mean overlap went beyond 1 % R (the small-strain validity line)
+  for (const SensorDetector& d : det_) big += d.delta_m > 0.01 * base_r_;
   return {{"sensor_pitch_m", geo_.pitch()},
+          {"overlaps_above_1pct_R", det_.empty() ? 0.0 : static_cast<double>(big) / det_.size()},
           {"columns", geo_.columns()},
           {"rows", geo_.rows()},
           {"grain_line_m", geo_.grain_line()},
           {"sample_every_steps", every_},
+          {"sample_interval_s", interval_},
           {"membership", set_.rule == SensorMembership::kWhole ? "whole" : "centre"},
           {"c_w_over_rows", mean_sd(cw)},
           {"c_p_over_rows", mean_sd(cp)},
-          {"per_row", rows}};
+          {"per_row", rows},
+          {"region", region_json()},
+          {"blast_loading", to_json(blast_loading(*this))},
+          {"wavefront_angle", to_json(wavefront_angle(*this))}};
+}
+
+double SensorRecord::c_p_now() const {
+  std::vector<double> v;
+  for (int r = 0; r < geo_.rows(); ++r)
+    if (const SpeedFit f = row_fit(r, set_.cp_range, false); f.ok()) v.push_back(f.speed);
+  double m = 0;
+  for (double a : v) m += a;
+  return v.empty() ? 0.0 : m / static_cast<double>(v.size());
+}
+
+nlohmann::json SensorRecord::region_json() const {
+  const ColumnRange reg = measurement_region(*this);
+  nlohmann::json j = to_json(depth_profile(*this));
+  j["columns"] = {reg.begin, reg.end};
+  j["x_over_R"] = {reg.end > reg.begin ? (column_centre(reg.begin) - geo_.x_edge(0)) / base_r_ : 0.0,
+                   reg.end > reg.begin ? (column_centre(reg.end - 1) - geo_.x_edge(0)) / base_r_ : 0.0};
+  return j;
 }
 
 nlohmann::json SensorRecord::state() const {
