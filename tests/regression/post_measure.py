@@ -5,7 +5,8 @@
   - stress/atom in the dump against an independent sum: the pair virial from the local dump's overlaps and
     the positions (Hertz normal force of the base material, the tangential part dropped: trace only);
   - `sid measure` on those dumps gives the in-situ sensors.h5's per-sensor peak_time, arrival_time and sample
-    counts exactly (the same samples) and c_p per row within 1 %;
+    counts exactly (the same samples), c_p per row within 1 %, and in fact every dataset and the summary's
+    whole `sensors` object bit for bit;
   - 2 ranks write the same bytes as 1 rank, and a stopped + resumed run writes the same files;
   - the authors' frame (x width, y length) measured with --frame authors gives the same sensors.
 usage: post_measure.py SID WORKDIR"""
@@ -121,6 +122,9 @@ s_in = json.load(open("straight/summary.json"))["sensors"]
 s_off = json.load(open("measured/summary.json"))["sensors"]
 check("summary.json sensors: the same layout", s_in.keys() == s_off.keys() and
       all(a.keys() == b.keys() for a, b in zip(s_in["per_row"], s_off["per_row"])))
+rest = [n for n in ins["sensors"] if not np.array_equal(ins["sensors"][n][()], off["sensors"][n][()])]
+check("... and on the same samples every per-sensor dataset and the whole `sensors` object are equal",
+      not rest and s_in == s_off, f"(differing: {rest})")
 cp_in = [r["c_p"]["speed_m_per_s"] for r in s_in["per_row"]]
 cp_off = [r["c_p"]["speed_m_per_s"] for r in s_off["per_row"]]
 check("c_p per row within 1 %", all(abs(a - b) <= 0.01 * abs(a) for a, b in zip(cp_in, cp_off)) and
