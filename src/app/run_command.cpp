@@ -10,6 +10,7 @@
 #include "app/impact_assessment.h"
 #include "app/impact_dilation.h"
 #include "app/initial_conditions.h"
+#include "app/post_dumps.h"
 #include "app/run_outputs.h"
 #include "app/start_state.h"
 #include "channel/impact_stage.h"
@@ -102,6 +103,12 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     const std::unique_ptr<Stage> stage = run_stage(cfg, sim, cm, comm);
     runner.add_stage(*stage);
     outputs.schedule(runner);
+    std::unique_ptr<PostDumps> post;  // the decks' dump pair ([post])
+    if (cfg.post) {
+      auto* impact = dynamic_cast<ImpactStage*>(stage.get());
+      post = std::make_unique<PostDumps>(out, post_dump_every(*cfg.post, impact), cfg.post->axes, cm);
+      post->schedule(sim, runner, impact);
+    }
     if (resuming && cfg.impact) {  // inside the experiment where it stopped (a timed run needs only the step)
       const auto x = nlohmann::json::parse(start.meta.extra_json, nullptr, false);
       try {
