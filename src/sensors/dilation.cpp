@@ -15,6 +15,27 @@ DepthPackingLayout depth_packing_layout(double surface, double floor, double bin
   return l;
 }
 
+double region_surface(const ParticleStore& s, double x_lo, double x_hi, double y_lo, double y_hi, double cell,
+                      Communicator& comm) {
+  const int nx = std::max(1, static_cast<int>(std::floor((x_hi - x_lo) / cell)));
+  const int ny = std::max(1, static_cast<int>(std::floor((y_hi - y_lo) / cell)));
+  std::vector<double> top(static_cast<std::size_t>(nx) * ny, -std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    const Vec3& x = s.x[i];
+    if (s.frozen(i) || x[0] < x_lo || x[0] >= x_hi) continue;
+    const int cx = std::min(nx - 1, static_cast<int>((x[0] - x_lo) / cell));
+    const int cy = std::clamp(static_cast<int>((x[1] - y_lo) / cell), 0, ny - 1);
+    double& t = top[static_cast<std::size_t>(cx) * ny + cy];
+    t = std::max(t, x[2] + s.radius[i]);
+  }
+  comm.max(top);
+  std::erase_if(top, [](double t) { return !std::isfinite(t); });
+  if (top.empty()) return std::nan("");
+  std::sort(top.begin(), top.end());
+  const std::size_t n = top.size();
+  return n % 2 ? top[n / 2] : 0.5 * (top[n / 2 - 1] + top[n / 2]);
+}
+
 std::vector<std::int64_t> depth_packing_sums(const ParticleStore& s, std::span<const double> cell_volume,
                                              const DepthPackingLayout& l) {
   std::vector<std::int64_t> v(3 * static_cast<std::size_t>(l.bins), 0);

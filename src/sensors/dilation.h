@@ -24,6 +24,12 @@ struct DepthPackingLayout {
 DepthPackingLayout depth_packing_layout(double surface, double floor, double bin, double x_lo, double x_hi,
                                         double max_cell_volume_sum);
 
+// The surface the depth bins hang from: the median over x-y cells of `cell` in [x_lo, x_hi) x the width of
+// each cell's highest sphere top (z + r). The median ignores the few grains still in flight at the end and a
+// heap at an end wall (the region is the middle half). Collective.
+double region_surface(const ParticleStore& s, double x_lo, double x_hi, double y_lo, double y_hi, double cell,
+                      Communicator& comm);
+
 // Fixed-point sums per bin: sphere volume, cell volume, count (3 x bins), so any order and any rank count
 // give the same bits once summed over ranks.
 std::vector<std::int64_t> depth_packing_sums(const ParticleStore& s, std::span<const double> cell_volume,
