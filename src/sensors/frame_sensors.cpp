@@ -20,6 +20,8 @@ void frame_to_store(const GrainFrame& f, ParticleStore& store, GrainContactSums&
   for (const GrainState& g : f.grains) {
     const std::size_t i = store.add_owned(g.id, g.type - 1, g.radius, g.mass, g.x, g.v, Vec3::Zero());
     store.f[i] = g.f;
+    // Force-free and moving: a kinematic mover (the piston strip's raft grains), as sid classifies it.
+    if (force_free(g) && (g.v[0] != 0 || g.v[1] != 0 || g.v[2] != 0)) store.flags[i] |= kFrozen | kMover;
     ids.push_back(g.id);
   }
   sums.reset(store.n_owned());

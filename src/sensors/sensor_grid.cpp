@@ -98,6 +98,9 @@ std::vector<SensorSample> sample_sensors(const ParticleStore& s, const GrainCont
   const int first = c_begin * g.rows(), count = (c_end - c_begin) * g.rows();
   std::vector<Sums> sums(static_cast<std::size_t>(std::max(0, count)));
   for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    // The driver's sliding grains are the machine, not the bed (and their contacts are recorded one-sided,
+    // by the free grain's owner only: their sums would depend on the slab faces).
+    if (s.mover(i)) continue;
     const int k = g.sensor_of(s.x[i], s.radius[i], rule) - first;
     if (k < 0 || k >= count) continue;
     Sums& a = sums[k];

@@ -71,7 +71,8 @@ struct GrainContactSums {
   void reset(std::size_t n);
 };
 
-// The samples of the sensors of columns [c_begin, c_end) from the owned grains at the end of a step.
+// The samples of the sensors of columns [c_begin, c_end) from the owned grains at the end of a step (the
+// driver's movers left out).
 std::vector<SensorSample> sample_sensors(const ParticleStore& s, const GrainContactSums& cs,
                                          const SensorGeometry& g, SensorMembership rule, int c_begin,
                                          int c_end, double width, const SensorQuanta& q);
