@@ -89,6 +89,7 @@ add_library(sid_io STATIC
   io/liggghts_dump.cpp
   io/summary.cpp
   io/liggghts_export.cpp
+  io/liggghts_impact_deck.cpp
 )
 target_link_libraries(sid_io PUBLIC sid_engine sid_channel sid_sensors tomlplusplus::tomlplusplus
                               nlohmann_json::nlohmann_json)

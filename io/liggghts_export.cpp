@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/liggghts_data.h"
+#include "io/liggghts_impact_deck.h"
 
 namespace sid {
 
@@ -89,6 +90,13 @@ void export_liggghts(const std::string& dir, const RunConfig& cfg, const Simulat
     in << "fix grav all gravity " << g.norm() << " vector " << g[0] / g.norm() << " " << g[1] / g.norm()
        << " " << g[2] / g.norm() << "\n";
   if (n_frozen > 0) in << "group frozen id" << frozen_ids.str() << "\nfix freezer frozen freeze\n";
+  if (cfg.impact) {  // the same set-up, then the impact experiment with the decks' dump pair
+    LiggghtsImpactDeck deck = liggghts_impact_deck(cfg, sim);
+    deck.frozen_group_exists = n_frozen > 0;
+    std::ofstream(fs::path(dir) / "in.impact") << in.str() << liggghts_impact_commands(deck);
+    fs::create_directories(fs::path(dir) / "post");
+    fs::create_directories(fs::path(dir) / "post_computes");
+  }
   in << "thermo_modify lost ignore\nrun 0\n"
      << "write_dump all custom dump0.txt id type x y z vx vy vz fx fy fz omegax omegay omegaz radius modify "
         "sort id "

@@ -30,6 +30,11 @@ int export_instead(const RunOptions& opt, const RunConfig& cfg, const Simulation
   if (!opt.quiet)
     std::printf("sid: wrote %s/bed.data and %s/in.sid (run: cd %s && liggghts -in in.sid)\n",
                 opt.export_liggghts.c_str(), opt.export_liggghts.c_str(), opt.export_liggghts.c_str());
+  if (!opt.quiet && cfg.impact)
+    std::printf(
+        "sid: and %s/in.impact: the [impact] run with the decks' dump pair in post/ and "
+        "post_computes/ (liggghts -in in.impact; -var end_step N to stop at sid's end step)\n",
+        opt.export_liggghts.c_str());
   return 0;
 }
 

@@ -68,6 +68,29 @@ double wave_front_x(const Simulation& sim, Communicator& comm, double v_front) {
   return comm.max_all(front);
 }
 
+double impact_wave_speed(const ImpactSpec& spec, const std::vector<Species>& species,
+                         const SimulationSettings& settings) {
+  // The sensors sample at least 10 times while the front crosses one: the front moves at about v0 in a DSW,
+  // at the sound speed c0 (paper eq. 5 at the floor depth) when v0 < c0.
+  const Species& s0 = species.front();
+  const double g = std::max(settings.gravity.norm(), 1e-12);
+  const double c0 = theory::sound_speed_at_depth(s0.youngs_modulus, s0.poisson_ratio, s0.density, s0.radius,
+                                                 0.6, g, settings.domain.length(2));
+  return std::max(spec.v0, c0);
+}
+
+double impact_time_limit(const ImpactSpec& spec, const SimulationSettings& settings) {
+  const double g = std::max(settings.gravity.norm(), 1e-12);
+  const Domain& d = settings.domain;
+  return spec.max_time > 0 ? spec.max_time
+                           : 3.0 * d.length(0) / spec.v0 + 10.0 * std::sqrt(2.0 * d.length(2) / g);
+}
+
+std::uint64_t impact_check_steps(double dt) {
+  // Every 0.2 ms of simulated time: the front advances about one sensor pitch at 10 m/s.
+  return std::max<std::uint64_t>(10, static_cast<std::uint64_t>(std::llround(2e-4 / dt)));
+}
+
 ImpactStage::ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communicator& comm,
                          const std::vector<Species>& species, std::uint64_t step_limit,
                          std::optional<SensorSettings> sensors)
@@ -85,17 +108,11 @@ ImpactStage::ImpactStage(const ImpactSpec& spec, const Simulation& sim, Communic
   const double g = std::max(st.gravity.norm(), 1e-12);
   // Moving faster than this: reached by the wave (a settled bed at rest creeps far slower).
   v_front_ = 1e-3 * spec.v0 + 0.1 * std::sqrt(g * base_radius);
-  max_time_ = spec.max_time > 0 ? spec.max_time
-                                : 3.0 * d.length(0) / spec.v0 + 10.0 * std::sqrt(2.0 * d.length(2) / g);
-  // Checks every 0.2 ms of simulated time: the front advances about one sensor pitch at 10 m/s.
-  block_ = std::max<std::uint64_t>(10, static_cast<std::uint64_t>(std::llround(2e-4 / st.dt)));
+  max_time_ = impact_time_limit(spec, st);
+  block_ = impact_check_steps(st.dt);
   dt_ = st.dt;
-  // The sensors sample at least 10 times while the front crosses one: the front moves at about v0 in a DSW,
-  // at the sound speed c0 (paper eq. 5 at the floor depth) when v0 < c0.
+  wave_speed_ = impact_wave_speed(spec, species, st);
   const Species& s0 = species.front();
-  const double c0 = theory::sound_speed_at_depth(s0.youngs_modulus, s0.poisson_ratio, s0.density, s0.radius,
-                                                 0.6, g, d.length(2));
-  wave_speed_ = std::max(spec.v0, c0);
   // Sensor sums in quanta of 2^-40 of a wave-scale force (Hertz at 1 % R overlap) and of v0.
   const double e_eq = s0.youngs_modulus / (2.0 * (1.0 - s0.poisson_ratio * s0.poisson_ratio));
   const double k_hertz = 4.0 / 3.0 * e_eq * std::sqrt(0.5 * s0.radius);

@@ -32,6 +32,17 @@ double free_kinetic_energy(const Simulation& sim, Communicator& comm, double qua
 // The wave front, as the farthest free grain (from the piston face) moving faster than v_front.
 double wave_front_x(const Simulation& sim, Communicator& comm, double v_front);
 
+// The speed that sets the sensors' sampling interval: the faster of v0 and the bed's sound speed c0 (paper
+// eq. 5 at the floor depth); the front moves at about v0 in a DSW, at c0 when v0 < c0.
+double impact_wave_speed(const ImpactSpec& spec, const std::vector<Species>& species,
+                         const SimulationSettings& settings);
+
+// The impact's time limit: max_time, or 3 L / v0 + 10 sqrt(2 H / g) (s, from the start of the impact).
+double impact_time_limit(const ImpactSpec& spec, const SimulationSettings& settings);
+
+// Steps between the impact's checks of its end (0.2 ms of simulated time, at least 10).
+std::uint64_t impact_check_steps(double dt);
+
 class ImpactStage : public Stage {
  public:
   // `sensors`: the sensor grid measuring the wave (none without).

@@ -1,0 +1,171 @@
+#!/usr/bin/python3
+"""The same prepared bed run by sid and by LIGGGHTS 3.8.0 through the impact experiment, each measured by sid's
+sensor grid: sid in situ, LIGGGHTS offline by `sid measure` on the decks' dump pair its deck writes.
+  - a bed prepared in the test (160 R x 8 R x 20 R, medium preset, g = 9.81), exported once to a data file
+    (no contact histories), so both codes start from the same state: sid reads the data file as [run] initial
+    with the prepared raft frozen by id ([[set]]), LIGGGHTS reads the same file through in.impact, which
+    `sid export-liggghts` writes from that very config (same material, walls, g, dt, skin, frozen group, raft,
+    strip, v0, density ratio, dump pair every sensor sample, end step);
+  - the decks' dump pair: a frame every sensor sample (the steps sid samples), the frozen driver gone through
+    the far end, as sid removes it;
+  - `sid measure` on LIGGGHTS' dumps against sid's in-situ sensors: c_p per depth row and over the rows,
+    F_m (mean peak force over the columns of the c_p fit) and the blast-loading end where both report one,
+    within 10 %.
+usage: liggghts_impact.py SID WORKDIR [V0]"""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from sidtest import ENV  # noqa: E402
+
+SID, WORK = sys.argv[1], os.path.abspath(sys.argv[2])
+V0 = float(sys.argv[3]) if len(sys.argv) > 3 else 12.0
+R, G, LENGTH_R, WIDTH_R, HEIGHT_R, MAX_TIME = 1.25e-3, 9.81, 160, 8, 20, 0.025
+TOL = 0.10
+shutil.rmtree(WORK, ignore_errors=True)
+os.makedirs(WORK)
+os.chdir(WORK)
+ok = True
+
+
+def check(name, good, detail=""):
+    global ok
+    print(f"{'ok' if good else 'FAIL'}: {name} {detail}", flush=True)
+    ok &= bool(good)
+
+
+def run(cmd, cwd=None, log=None):
+    t = time.time()
+    p = subprocess.run(cmd, env=ENV, capture_output=True, text=True, cwd=cwd)
+    if log:
+        open(log, "w").write(p.stdout + p.stderr)
+    if p.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(cmd)} -> {p.returncode}\n{p.stdout[-3000:]}\n{p.stderr[-3000:]}")
+    return p, time.time() - t
+
+
+# 1. The prepared bed, exported once: its state as a data file (the deck's frozen group names the raft).
+open("bed.toml", "w").write(f'[domain]\ngravity = {G}\n[prepare]\npreset = "medium"\n'
+                            f'size_in_radii = [{LENGTH_R}, {WIDTH_R}, {HEIGHT_R}]\n[run]\nprogress_seconds = 60\n')
+_, t_prepare = run([SID, "prepare", "bed.toml", "-q"])
+IMPACT = f"[impact]\nv0 = {V0}\nmax_time = {MAX_TIME}\n"
+HEAD = f"[domain]\ngravity = {G}\n[interaction]\nrestitution = 0.55\n[run]\ntimestep = 1e-6\nprogress_seconds = 60\n"
+open("export.toml", "w").write(HEAD + 'initial = "bed/bed.h5"\n' + IMPACT)
+run([SID, "export-liggghts", "export.toml", "-o", "state", "-q"])
+deck = open("state/in.sid").read()
+frozen = [int(x) for x in re.search(r"^group frozen id (.*)$", deck, re.M).group(1).split()]
+print(f"bed: prepared in {t_prepare:.1f} s; {len(frozen)} grains of the floor raft frozen")
+
+# 2. The impact run both codes make: the data file (no histories) with the prepared raft frozen by id.
+open("impact.toml", "w").write(HEAD + 'initial = "state/bed.data"\n' + IMPACT +
+                               f"[[set]]\nids = {frozen}\nfrozen = true\n")
+run([SID, "export-liggghts", "impact.toml", "-o", "lig", "-q"])
+check("the exported state reads back as itself (data file round trip)",
+      open("state/bed.data").read() == open("lig/bed.data").read())
+in_impact = open("lig/in.impact").read()
+every = int(re.search(r"^dump dmp all custom (\d+) ", in_impact, re.M).group(1))
+end_step = int(re.search(r"^variable end_step index (\d+)$", in_impact, re.M).group(1))
+
+# 3. Both runs at once, one core each.
+t0 = time.time()
+sid_proc = subprocess.Popen([SID, "run", "impact.toml", "-o", "sid", "-q"], env=ENV, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+lig_proc = subprocess.Popen(["liggghts", "-in", "in.impact", "-log", "log.liggghts", "-screen", "none"],
+                            cwd="lig", env=ENV)
+sid_out = sid_proc.communicate()[0]
+t_sid = time.time() - t0
+lig_rc = lig_proc.wait()
+t_lig = time.time() - t0
+if sid_proc.returncode != 0 or lig_rc != 0:
+    sys.exit(f"FAIL: sid run -> {sid_proc.returncode}, liggghts -> {lig_rc}\n{sid_out[-3000:]}")
+s = json.load(open("sid/summary.json"))
+n_grains = s.get("particles", s.get("grains", "?"))
+print(f"runs: sid {t_sid:.0f} s, LIGGGHTS {t_lig:.0f} s (wall, side by side on one core each); "
+      f"{end_step} steps, dump pair every {every} steps")
+check("sid ended at its time limit, the step the deck runs to",
+      s["end_reason"].startswith("time limit") and s["steps"] == end_step,
+      f"(sid: {s['end_reason']}, step {s['steps']}; deck: end_step {end_step})")
+sens = s["sensors"]
+check("the deck dumps at sid's sensor sampling interval", sens["sample_every_steps"] == every,
+      f"({every} steps)")
+
+
+# 4. The dump pair LIGGGHTS wrote.
+def frame_steps(folder, prefix):
+    return sorted(int(f[len(prefix):-5]) for f in os.listdir(folder) if f.startswith(prefix))
+
+
+steps = frame_steps("lig/post", "dump")
+check("a frame every sample step, the first at sid's first sample, the last at the end",
+      steps == list(range(every, end_step + 1, every)) and
+      frame_steps("lig/post_computes", "dump_computes") == steps,
+      f"({len(steps)} frames, steps {steps[0]}..{steps[-1]})")
+
+
+def read_frame(path):
+    lines = open(path).read().splitlines()
+    head = lines[8].split()[2:]
+    return head, np.loadtxt(lines[9:], ndmin=2)
+
+
+head, last = read_frame(f"lig/post/dump{steps[-1]}.post")
+_, first = read_frame(f"lig/post/dump{steps[0]}.post")
+n_driver = s["impact"]["piston_strip_movers"]
+check("LIGGGHTS lost the sliding driver through the far end, as sid removed it",
+      first.shape[0] - last.shape[0] == n_driver == s["movers_removed"],
+      f"({first.shape[0]} -> {last.shape[0]} atoms; sid removed {s['movers_removed']} of {n_driver} movers)")
+
+# 5. sid measure on LIGGGHTS' dumps, against sid's own sensors.
+_, t_measure = run([SID, "measure", "impact.toml", "--dumps", "lig", "-o", "measured", "-q"])
+m = json.load(open("measured/summary.json"))["sensors"]
+print(f"sid measure: {t_measure:.0f} s on {len(steps)} frames")
+
+
+def rel(a, b):
+    return abs(a - b) / abs(b)
+
+
+rows = [(r, q) for r, q in zip(sens["per_row"], m["per_row"])]
+cp_sid = [r["c_p"]["speed_m_per_s"] for r, _ in rows]
+cp_lig = [q["c_p"]["speed_m_per_s"] for _, q in rows]
+check("the same sensor grid", (m["columns"], m["rows"]) == (sens["columns"], sens["rows"]),
+      f"({sens['columns']} x {sens['rows']})")
+check("c_p per depth row within 10 %", all(rel(a, b) < TOL for a, b in zip(cp_lig, cp_sid)),
+      "(sid / LIGGGHTS m/s: " + ", ".join(f"{b:.2f}/{a:.2f}" for a, b in zip(cp_lig, cp_sid)) + ")")
+a, b = m["c_p_over_rows"]["mean"], sens["c_p_over_rows"]["mean"]
+check("c_p over the rows within 10 %", rel(a, b) < TOL, f"(sid {b:.3f} m/s, LIGGGHTS {a:.3f} m/s)")
+
+
+def peak_force_mean(path, cp_range_R):
+    """F_m: the mean of the authors' peak force over the sensors of the c_p columns (those that saw one)."""
+    with h5py.File(path) as f:
+        x = f["/grid/x_edges"][:]
+        pf = f["/sensors/peak_force"][:]
+    centre_R = (0.5 * (x[:-1] + x[1:]) - x[0]) / R
+    cols = (centre_R >= cp_range_R[0]) & (centre_R <= cp_range_R[1])
+    sel = pf[cols]
+    per_row = [float(np.mean(c[c > 0])) for c in sel.T]
+    return float(np.mean(sel[sel > 0])), per_row
+
+
+cp_range = sens.get("cp_range_R", [78, 158])
+fm_sid, fm_sid_rows = peak_force_mean("sid/sensors.h5", cp_range)
+fm_lig, fm_lig_rows = peak_force_mean("measured/sensors.h5", cp_range)
+check("F_m (mean peak force over the c_p columns) within 10 %", rel(fm_lig, fm_sid) < TOL,
+      f"(sid {fm_sid:.4g} N, LIGGGHTS {fm_lig:.4g} N; per row sid/LIGGGHTS: " +
+      ", ".join(f"{p:.3g}/{q:.3g}" for p, q in zip(fm_sid_rows, fm_lig_rows)) + ")")
+for key in ("blast_loading_end_R", "bl_end_R", "blast_loading"):
+    if key in sens and key in m:
+        va = sens[key]["end_R"] if isinstance(sens[key], dict) else sens[key]
+        vb = m[key]["end_R"] if isinstance(m[key], dict) else m[key]
+        check("blast-loading end within 10 %", rel(vb, va) < TOL, f"(sid {va:.3g} R, LIGGGHTS {vb:.3g} R)")
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
