@@ -29,11 +29,15 @@ LiggghtsImpactDeck liggghts_impact_deck(const RunConfig& cfg, const Simulation& 
       sensors.every > 0
           ? sensors.every
           : sensor_sampling_steps(sensor_pitch(sensors, r), impact_wave_speed(spec, cfg.species, st), st.dt);
-  // sid ends at the first end check (every impact_check_steps after the start step) past its time limit;
-  // the physics end (front arrived, grains landed) can come earlier: then pass -var end_step.
-  const std::uint64_t block = impact_check_steps(st.dt);
-  const double blocks = std::ceil(impact_time_limit(spec, st) / (static_cast<double>(block) * st.dt) - 1e-9);
-  deck.end_step = deck.start_step + 1 + block * static_cast<std::uint64_t>(std::max(blocks, 1.0));
+  // sid checks its end every impact_check_steps from the start step + 1 and ends at the first check whose
+  // time since then (step x dt, the same arithmetic) reaches the time limit. The physics end (front arrived,
+  // grains landed) can come earlier: then pass -var end_step.
+  const std::uint64_t block = impact_check_steps(st.dt), begin = deck.start_step + 1;
+  const double limit = impact_time_limit(spec, st), t0 = static_cast<double>(begin) * st.dt;
+  deck.end_step = begin;
+  do {
+    deck.end_step += block;
+  } while (static_cast<double>(deck.end_step) * st.dt - t0 < limit);
   if (cfg.steps > 0 && cfg.steps < deck.end_step) deck.end_step = cfg.steps;
   return deck;
 }
@@ -60,13 +64,14 @@ std::string liggghts_impact_commands(const LiggghtsImpactDeck& deck) {
     o << "group sid_type" << t + 1 << " type " << t + 1 << "\ngroup sid_strip" << t + 1
       << " intersect pistons sid_type" << t + 1 << "\nset group sid_strip" << t + 1 << " density "
       << deck.strip_density[t] << "\n";
-  // The decks' dump pair (MEASUREMENTS.md 7), defined after the start so the first frame is sid's first
-  // sensor sample (steps that are multiples of dump_every).
+  // The decks' dump pair (MEASUREMENTS.md 7), defined after the start: the first frame is the start state
+  // (the time origin, `first yes`), then one at every step sid's sensors sample (multiples of dump_every).
   o << "dump dmp all custom " << deck.dump_every << " post/dump*.post id type x y z vx vy vz radius fx fy fz "
     << "mass c_stressed[1] c_stressed[2] c_stressed[3] c_stressed[4] c_stressed[5] c_stressed[6]\n"
     << "dump_modify dmp sort id\n"
     << "dump dmp_local all local " << deck.dump_every
     << " post_computes/dump_computes*.post c_deltas[1] c_deltas[2] c_deltas[4]\n"
+    << "dump_modify dmp first yes\ndump_modify dmp_local first yes\n"
     << "variable end_step index " << deck.end_step << "\nrun ${end_step} upto\n";
   return o.str();
 }

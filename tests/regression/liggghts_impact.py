@@ -59,7 +59,7 @@ _, t_prepare = run([SID, "prepare", "bed.toml", "-q"])
 IMPACT = f"[impact]\nv0 = {V0}\nmax_time = {MAX_TIME}\n"
 HEAD = f"[domain]\ngravity = {G}\n[interaction]\nrestitution = 0.55\n[run]\ntimestep = 1e-6\nprogress_seconds = 60\n"
 open("export.toml", "w").write(HEAD + 'initial = "bed/bed.h5"\n' + IMPACT)
-run([SID, "export-liggghts", "export.toml", "-o", "state", "-q"])
+run([SID, "export-liggghts", "export.toml", "-o", "state"])
 deck = open("state/in.sid").read()
 frozen = [int(x) for x in re.search(r"^group frozen id (.*)$", deck, re.M).group(1).split()]
 print(f"bed: prepared in {t_prepare:.1f} s; {len(frozen)} grains of the floor raft frozen")
@@ -67,7 +67,7 @@ print(f"bed: prepared in {t_prepare:.1f} s; {len(frozen)} grains of the floor ra
 # 2. The impact run both codes make: the data file (no histories) with the prepared raft frozen by id.
 open("impact.toml", "w").write(HEAD + 'initial = "state/bed.data"\n' + IMPACT +
                                f"[[set]]\nids = {frozen}\nfrozen = true\n")
-run([SID, "export-liggghts", "impact.toml", "-o", "lig", "-q"])
+run([SID, "export-liggghts", "impact.toml", "-o", "lig"])
 check("the exported state reads back as itself (data file round trip)",
       open("state/bed.data").read() == open("lig/bed.data").read())
 in_impact = open("lig/in.impact").read()
@@ -104,8 +104,8 @@ def frame_steps(folder, prefix):
 
 
 steps = frame_steps("lig/post", "dump")
-check("a frame every sample step, the first at sid's first sample, the last at the end",
-      steps == list(range(every, end_step + 1, every)) and
+check("the start frame (the time origin), then a frame at every step sid's sensors sample",
+      steps == [1] + list(range(every, end_step + 1, every)) and
       frame_steps("lig/post_computes", "dump_computes") == steps,
       f"({len(steps)} frames, steps {steps[0]}..{steps[-1]})")
 
@@ -117,7 +117,10 @@ def read_frame(path):
 
 
 head, last = read_frame(f"lig/post/dump{steps[-1]}.post")
-_, first = read_frame(f"lig/post/dump{steps[0]}.post")
+_, first = read_frame(f"lig/post/dump{steps[1]}.post")
+AUTHORS_COLUMNS = ("id type x y z vx vy vz radius fx fy fz mass c_stressed[1] c_stressed[2] c_stressed[3] "
+                   "c_stressed[4] c_stressed[5] c_stressed[6]").split()
+check("the frames carry the authors' columns", head == AUTHORS_COLUMNS, " ".join(head))
 n_driver = s["impact"]["piston_strip_movers"]
 check("LIGGGHTS lost the sliding driver through the far end, as sid removed it",
       first.shape[0] - last.shape[0] == n_driver == s["movers_removed"],
