@@ -148,27 +148,37 @@ check("c_p over the rows within 10 %", rel(a, b) < TOL, f"(sid {b:.3f} m/s, LIGG
 
 
 def peak_force_mean(path, cp_range_R):
-    """F_m: the mean of the authors' peak force over the sensors of the c_p columns (those that saw one)."""
+    """F_m from sensors.h5: the mean of the authors' peak force over the sensors of the c_p columns."""
     with h5py.File(path) as f:
         x = f["/grid/x_edges"][:]
         pf = f["/sensors/peak_force"][:]
     centre_R = (0.5 * (x[:-1] + x[1:]) - x[0]) / R
-    cols = (centre_R >= cp_range_R[0]) & (centre_R <= cp_range_R[1])
-    sel = pf[cols]
-    per_row = [float(np.mean(c[c > 0])) for c in sel.T]
-    return float(np.mean(sel[sel > 0])), per_row
+    sel = pf[(centre_R >= cp_range_R[0]) & (centre_R <= cp_range_R[1])]
+    return float(np.mean(sel[sel > 0])), [float(np.mean(c[c > 0])) for c in sel.T]
 
 
-cp_range = sens.get("cp_range_R", [78, 158])
-fm_sid, fm_sid_rows = peak_force_mean("sid/sensors.h5", cp_range)
-fm_lig, fm_lig_rows = peak_force_mean("measured/sensors.h5", cp_range)
-check("F_m (mean peak force over the c_p columns) within 10 %", rel(fm_lig, fm_sid) < TOL,
+if "region" in sens and "region" in m:  # the summary's F_m: over the measurement region (middle half)
+    where = "the measurement region, x %.0f..%.0f R" % tuple(sens["region"]["x_over_R"])
+    fm_sid, fm_lig = sens["region"]["F_m_N"]["mean"], m["region"]["F_m_N"]["mean"]
+    fm_rows = [(a["F_m_N"]["mean"], b["F_m_N"]["mean"]) for a, b in
+               zip(sens["region"]["per_row"], m["region"]["per_row"])]
+else:  # before the summary had it: sensors.h5 over the c_p columns
+    cp_range = sens.get("cp_range_R", [78, 158])
+    where = "the c_p columns, %.0f..%.0f R" % tuple(cp_range)
+    fm_sid, rs = peak_force_mean("sid/sensors.h5", cp_range)
+    fm_lig, rl = peak_force_mean("measured/sensors.h5", cp_range)
+    fm_rows = list(zip(rs, rl))
+check(f"F_m (mean peak force over {where}) within 10 %", rel(fm_lig, fm_sid) < TOL,
       f"(sid {fm_sid:.4g} N, LIGGGHTS {fm_lig:.4g} N; per row sid/LIGGGHTS: " +
-      ", ".join(f"{p:.3g}/{q:.3g}" for p, q in zip(fm_sid_rows, fm_lig_rows)) + ")")
-for key in ("blast_loading_end_R", "bl_end_R", "blast_loading"):
-    if key in sens and key in m:
-        va = sens[key]["end_R"] if isinstance(sens[key], dict) else sens[key]
-        vb = m[key]["end_R"] if isinstance(m[key], dict) else m[key]
-        check("blast-loading end within 10 %", rel(vb, va) < TOL, f"(sid {va:.3g} R, LIGGGHTS {vb:.3g} R)")
+      ", ".join(f"{p:.3g}/{q:.3g}" for p, q in fm_rows) + ")")
+if "blast_loading" in sens and "blast_loading" in m:  # both summaries report the blast-loading zone
+    bl_sid, bl_lig = sens["blast_loading"]["end_x_over_R"], m["blast_loading"]["end_x_over_R"]
+    if bl_sid is not None and bl_lig is not None:
+        check("the blast-loading end within 10 %", rel(bl_lig, bl_sid) < TOL,
+              f"(sid {bl_sid:.1f} R, LIGGGHTS {bl_lig:.1f} R from x_lo)")
+    else:
+        check("the blast-loading end: both find one, or neither", bl_sid is None and bl_lig is None,
+              f"(sid {bl_sid}: {sens['blast_loading'].get('none_reason', '')}; LIGGGHTS {bl_lig}: "
+              f"{m['blast_loading'].get('none_reason', '')})")
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
