@@ -93,7 +93,15 @@ void export_liggghts(const std::string& dir, const RunConfig& cfg, const Simulat
   if (cfg.impact) {  // the same set-up, then the impact experiment with the decks' dump pair
     LiggghtsImpactDeck deck = liggghts_impact_deck(cfg, sim);
     deck.frozen_group_exists = n_frozen > 0;
-    std::ofstream(fs::path(dir) / "in.impact") << in.str() << liggghts_impact_commands(deck);
+    std::string setup = in.str();
+    if (!deck.keep_spins) {  // LIGGGHTS 3.8's `set` has no omega: the spins are zeroed in the data file
+      const std::string zeroed = "bed_spins_zeroed.data";
+      for (DataAtom& a : data.atoms) a.w = Vec3::Zero();
+      write_liggghts_data((fs::path(dir) / zeroed).string(), data,
+                          "exported by sid export-liggghts, spins zeroed ([impact] keep_spins = false)");
+      setup.replace(setup.find("read_data bed.data"), 18, "read_data " + zeroed);
+    }
+    std::ofstream(fs::path(dir) / "in.impact") << setup << liggghts_impact_commands(deck);
     fs::create_directories(fs::path(dir) / "post");
     fs::create_directories(fs::path(dir) / "post_computes");
   }

@@ -50,7 +50,7 @@ std::string liggghts_impact_commands(const LiggghtsImpactDeck& deck) {
     << "compute deltas all pair/gran/local id delta\ncompute stressed all stress/atom\n"
     << "thermo_style custom step atoms ke cpu\nthermo_modify lost ignore norm no\nthermo 1000\n"
     << "velocity all set 0 0 0 units box\n"
-    << (deck.keep_spins ? "" : "set group all omega 0 0 0\n")
+    << (deck.keep_spins ? "" : "# spins zeroed: read_data bed_spins_zeroed.data above\n")
     << "run 1\n"
     // Groups are evaluated after the step, as sid does; `group frozen region` adds to the set-up's group.
     << "region sid_raft block INF INF INF INF INF " << deck.raft_z << " units box\n"

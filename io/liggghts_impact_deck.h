@@ -16,7 +16,7 @@ struct LiggghtsImpactDeck {
   double strip_x = 0;                 // piston strip: centre x below this (m, absolute)
   double raft_z = 0;                  // floor raft: centre z below this (m, absolute)
   std::vector<double> strip_density;  // per atom type (1, 2, ...): the strip's new density; empty = unchanged
-  bool keep_spins = true;             // `velocity all set 0 0 0` keeps the spins; false zeroes them too
+  bool keep_spins = true;             // false: spins zeroed (in the exported data file)
   bool frozen_group_exists = false;   // the set-up already defines group `frozen` and `fix freezer`
   std::uint64_t start_step = 0;       // sid's step counter at the start (LIGGGHTS' reset_timestep)
   std::uint64_t dump_every = 1;       // the dump pair every this many steps (sid's sensor sampling)

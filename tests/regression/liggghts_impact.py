@@ -8,6 +8,7 @@ sensor grid: sid in situ, LIGGGHTS offline by `sid measure` on the decks' dump p
     strip, v0, density ratio, dump pair every sensor sample, end step);
   - the decks' dump pair: a frame every sensor sample (the steps sid samples), the frozen driver gone through
     the far end, as sid removes it;
+  - density ratio 2 and spins zeroed through the deck: the same state as sid after two samples;
   - `sid measure` on LIGGGHTS' dumps against sid's in-situ sensors: c_p per depth row and over the rows,
     F_m (mean peak force over the columns of the c_p fit) and the blast-loading end where both report one,
     within 10 %.
@@ -24,7 +25,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from sidtest import ENV  # noqa: E402
+from sidtest import ENV, read_dump  # noqa: E402
 
 SID, WORK = sys.argv[1], os.path.abspath(sys.argv[2])
 V0 = float(sys.argv[3]) if len(sys.argv) > 3 else 12.0
@@ -126,7 +127,27 @@ check("LIGGGHTS lost the sliding driver through the far end, as sid removed it",
       first.shape[0] - last.shape[0] == n_driver == s["movers_removed"],
       f"({first.shape[0]} -> {last.shape[0]} atoms; sid removed {s['movers_removed']} of {n_driver} movers)")
 
-# 5. sid measure on LIGGGHTS' dumps, against sid's own sensors.
+# 5. The other [impact] keys through the deck, briefly: density ratio 2 and spins zeroed, 2 samples; LIGGGHTS'
+#    second frame against sid's state at that step, to the dump's 6 digits (x < 0.2 m, |v| <= v0).
+open("ratio.toml", "w").write(open("impact.toml").read().replace(
+    "[impact]\n", "[impact]\ndensity_ratio = 2\nkeep_spins = false\n"))
+run([SID, "export-liggghts", "ratio.toml", "-o", "ratio_lig"])
+run(["liggghts", "-in", "in.impact", "-var", "end_step", str(2 * every), "-log", "log.liggghts", "-screen", "none"],
+    cwd="ratio_lig")
+run([SID, "run", "ratio.toml", "-o", "ratio_sid", "--steps", str(2 * every), "-q"])
+_, lig2 = read_frame(f"ratio_lig/post/dump{2 * every}.post")
+sid2 = read_dump("ratio_sid/final.dump")
+lig2 = lig2[np.argsort(lig2[:, 0])]
+_, start = read_frame("ratio_lig/post/dump1.post")
+strip = start[:, 2] < 2 * R
+rho = start[:, 12] / (4.0 / 3.0 * np.pi * start[:, 8] ** 3)
+dx, dv = np.abs(sid2[:, 2:5] - lig2[:, 2:5]).max(), np.abs(sid2[:, 5:8] - lig2[:, 5:8]).max()
+check("density ratio 2, spins zeroed: the strip at 2 rho and v0, then the same state in both codes",
+      np.allclose(rho[strip], 5000) and np.allclose(rho[~strip], 2500) and np.all(start[strip, 5] == V0) and
+      sid2.shape[0] == lig2.shape[0] and dx < 1e-6 and dv < 1e-4,
+      f"({strip.sum()} strip grains; after {2 * every} steps |dx| {dx:.1e} m, |dv| {dv:.1e} m/s)")
+
+# 6. sid measure on LIGGGHTS' dumps, against sid's own sensors.
 _, t_measure = run([SID, "measure", "impact.toml", "--dumps", "lig", "-o", "measured", "-q"])
 m = json.load(open("measured/summary.json"))["sensors"]
 print(f"sid measure: {t_measure:.0f} s on {len(steps)} frames")
