@@ -6,12 +6,13 @@ sensor grid: sid in situ, LIGGGHTS offline by `sid measure` on the decks' dump p
     with the prepared raft frozen by id ([[set]]), LIGGGHTS reads the same file through in.impact, which
     `sid export-liggghts` writes from that very config (same material, walls, g, dt, skin, frozen group, raft,
     strip, v0, density ratio, dump pair every sensor sample, end step);
-  - the decks' dump pair: a frame every sensor sample (the steps sid samples), the frozen driver gone through
+  - the decks' dump pair: the start frame, then one at every step sid's sensors sample, the driver gone through
     the far end, as sid removes it;
   - density ratio 2 and spins zeroed through the deck: the same state as sid after two samples;
   - `sid measure` on LIGGGHTS' dumps against sid's in-situ sensors: c_p per depth row and over the rows,
-    F_m (mean peak force over the columns of the c_p fit) and the blast-loading end where both report one,
-    within 10 %.
+    F_m (the summary's mean peak force over the measurement region, the middle half; from sensors.h5 over
+    the c_p columns where a summary lacks it) and the blast-loading end (both find the same, or neither),
+    within 10 %. Until `sid measure` is in the binary, the test fails at that step.
 usage: liggghts_impact.py SID WORKDIR [V0]"""
 import json
 import os
@@ -88,7 +89,6 @@ t_lig = time.time() - t0
 if sid_proc.returncode != 0 or lig_rc != 0:
     sys.exit(f"FAIL: sid run -> {sid_proc.returncode}, liggghts -> {lig_rc}\n{sid_out[-3000:]}")
 s = json.load(open("sid/summary.json"))
-n_grains = s.get("particles", s.get("grains", "?"))
 print(f"runs: sid {t_sid:.0f} s, LIGGGHTS {t_lig:.0f} s (wall, side by side on one core each); "
       f"{end_step} steps, dump pair every {every} steps")
 check("sid ended at its time limit, the step the deck runs to",
