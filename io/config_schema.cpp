@@ -21,7 +21,7 @@ std::string per_preset(double FillRecipe::*field) {
 }
 }  // namespace
 
-// The wave experiment's tables: [impact] and its [sensors].
+// The wave experiment's tables: [impact], its [sensors] and the decks' dump pair [post].
 std::vector<SchemaEntry> experiment_schema() {
   return {
       {"impact", "v0", "float", "m/s", "10",
@@ -43,6 +43,10 @@ std::vector<SchemaEntry> experiment_schema() {
        "measure the dilation: Voronoi packing per depth at the start and the end (%drho(z), z_SD, dz)"},
       {"sensors", "enabled", "bool", "-", "true",
        "measure the impact run with a sensor grid (docs/measurements.md)"},
+      {"sensors", "series_x_R", "float array", "R", "[]",
+       "columns (x / R from the piston wall) whose every depth row keeps a time series in sensors.h5 "
+       "/series"},
+      {"sensors", "series_every", "integer", "-", "1", "keep every n-th sample in the time series"},
       {"sensors", "pitch", "float", "m", "4 R",
        "sensor size: lateral columns and depth rows (the authors' 5 mm at R = 1.25 mm)"},
       {"sensors", "membership", "string", "-", "whole",
@@ -59,6 +63,11 @@ std::vector<SchemaEntry> experiment_schema() {
        "column centres (x - x_lo) / R of the c_w fit (the authors' bins 2..12)"},
       {"sensors", "cp_range_R", "float[2]", "R", "[78, 158]",
        "column centres of the c_p fit (the authors' bins 20..40)"},
+      {"post", "every", "integer", "-", "the sensors' sampling interval",
+       "steps between the decks' dump pair post/dump<N>.post + post_computes/dump_computes<N>.post "
+       "(docs/measurements.md); an impact run also writes the start of the impact (the time origin)"},
+      {"post", "frame", "string", "-", "sid",
+       "sid: x length, y width; authors: the decks' axes (x width, y length), for their MATLAB"},
   };
 }
 

@@ -45,6 +45,10 @@ double impact_time_limit(const ImpactSpec& spec, const SimulationSettings& setti
 // Steps between the impact's checks of its end (0.2 ms of simulated time, at least 10).
 std::uint64_t impact_check_steps(double dt);
 
+// The sensors' fixed-point quanta of an impact run: 2^-40 of a wave-scale force (Hertz of the base species
+// at 1 % R overlap) and of max(v0, 1 m/s). `sid measure` uses the same ones offline.
+SensorQuanta impact_sensor_quanta(const Species& base, double v0);
+
 class ImpactStage : public Stage {
  public:
   // `sensors`: the sensor grid measuring the wave (none without).
@@ -77,6 +81,11 @@ class ImpactStage : public Stage {
   // %drho(z), z_SD, dz and both packing profiles (rank 0; null without a probe or before the end).
   const nlohmann::json& dilation() const { return dilation_; }
   SensorReducer* sensors() { return sensors_.get(); }
+  // The sensors' sampling interval in steps ([sensors] every, or from the physics as the reducer picks it).
+  std::uint64_t sensor_every() const;
+  // Called at the end of the start sequence (the time origin of the wave), on every rank: outputs that
+  // want the start state (the post dumps' origin frame). Not called when a run resumes.
+  void on_start(std::function<void(Simulation&)> hook) { on_start_ = std::move(hook); }
   const SensorReducer* sensors() const { return sensors_.get(); }
 
  private:
@@ -98,6 +107,7 @@ class ImpactStage : public Stage {
   std::vector<std::pair<double, double>> front_;
   double peak_ke_ = 0, last_ke_ = 0, t_now_ = 0, ke_quantum_ = 0;
   std::string reason_;
+  std::function<void(Simulation&)> on_start_;
 };
 
 }  // namespace sid

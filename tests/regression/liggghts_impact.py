@@ -12,7 +12,7 @@ sensor grid: sid in situ, LIGGGHTS offline by `sid measure` on the decks' dump p
   - `sid measure` on LIGGGHTS' dumps against sid's in-situ sensors: c_p per depth row and over the rows,
     F_m (the summary's mean peak force over the measurement region, the middle half; from sensors.h5 over
     the c_p columns where a summary lacks it) and the blast-loading end (both find the same, or neither),
-    within 10 %. Until `sid measure` is in the binary, the test fails at that step.
+    within 10 %.
 usage: liggghts_impact.py SID WORKDIR [V0]"""
 import json
 import os
