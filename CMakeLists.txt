@@ -93,6 +93,7 @@ add_library(sid_io STATIC
   io/liggghts_dump.cpp
   io/summary.cpp
   io/liggghts_export.cpp
+  io/liggghts_impact_deck.cpp
   io/post_dump.cpp
 )
 target_link_libraries(sid_io PUBLIC sid_engine sid_channel sid_sensors tomlplusplus::tomlplusplus

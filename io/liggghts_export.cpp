@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/liggghts_data.h"
+#include "io/liggghts_impact_deck.h"
 
 namespace sid {
 
@@ -89,6 +90,21 @@ void export_liggghts(const std::string& dir, const RunConfig& cfg, const Simulat
     in << "fix grav all gravity " << g.norm() << " vector " << g[0] / g.norm() << " " << g[1] / g.norm()
        << " " << g[2] / g.norm() << "\n";
   if (n_frozen > 0) in << "group frozen id" << frozen_ids.str() << "\nfix freezer frozen freeze\n";
+  if (cfg.impact) {  // the same set-up, then the impact experiment with the decks' dump pair
+    LiggghtsImpactDeck deck = liggghts_impact_deck(cfg, sim);
+    deck.frozen_group_exists = n_frozen > 0;
+    std::string setup = in.str();
+    if (!deck.keep_spins) {  // LIGGGHTS 3.8's `set` has no omega: the spins are zeroed in the data file
+      const std::string zeroed = "bed_spins_zeroed.data";
+      for (DataAtom& a : data.atoms) a.w = Vec3::Zero();
+      write_liggghts_data((fs::path(dir) / zeroed).string(), data,
+                          "exported by sid export-liggghts, spins zeroed ([impact] keep_spins = false)");
+      setup.replace(setup.find("read_data bed.data"), 18, "read_data " + zeroed);
+    }
+    std::ofstream(fs::path(dir) / "in.impact") << setup << liggghts_impact_commands(deck);
+    fs::create_directories(fs::path(dir) / "post");
+    fs::create_directories(fs::path(dir) / "post_computes");
+  }
   in << "thermo_modify lost ignore\nrun 0\n"
      << "write_dump all custom dump0.txt id type x y z vx vy vz fx fy fz omegax omegay omegaz radius modify "
         "sort id "
