@@ -191,6 +191,7 @@ void write_h5md_snapshot(const std::string& path, const Simulation& sim, MPI_Com
     // XDMF 2 sidecar for ParaView: a polyvertex cloud with the per-particle arrays as attributes.
     const std::string h5 = std::filesystem::path(path).filename().string();
     std::ofstream x(std::filesystem::path(path).replace_extension(".xdmf2"));
+    x.precision(17);  // the frame time in full: ParaView shows and sorts frames by it
     x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n  <Grid Name=\"particles\" "
          "GridType=\"Uniform\">\n"
       << "   <Time Value=\"" << sim.counters().time << "\"/>\n"

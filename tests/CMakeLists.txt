@@ -35,3 +35,9 @@ file(GLOB SID_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regress
 foreach(f ${SID_SCRIPT_TESTS})
   include(${f})
 endforeach()
+
+# Visualisation tools open sid's files (label `viz`, with `long`: ParaView comes from tools/install-viz).
+file(GLOB SID_VIZ_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viz/*.cmake)
+foreach(f ${SID_VIZ_TESTS})
+  include(${f})
+endforeach()
