@@ -1,0 +1,139 @@
+#!/usr/bin/python3
+"""F_m against v0 (issue 11): the wavefront force of the paper's eq. 11/12, F_m,3D = C_1 k (5 m v0^2 / (4 k))^(3/5),
+grows as v0^(6/5). On one medium bed prepared here (LENGTH R x 8 R x HEIGHT R, base grains, lunar g), impacts at
+speeds spanning a factor 8; per run F_m is the authors' measure: the mean over sensors of the peak lateral force
+(sensors.h5 /sensors/peak_force, the first |mean F_x| maximum above threshold = the wavefront) over the
+measurement region (the columns of the c_p fit, 78..158 R from the piston, past the blast-loading zone) and over
+the depth rows below the top one down to the last whole row (the top row holds the sparse, lofting surface
+grains; the bottom row is stretched to the floor and holds the frozen raft and the sliding driver, whose
+force is the floor drive, not the wavefront). Checked against the paper, not against sid:
+  - the least-squares exponent of log F_m against log v0 is 6/5 within 0.1 (eq. 11);
+  - every F_m lies within the band of eq. 12's C_1 = (7.3 +- 3.2) 1e-3 (sid predict F_m3d at that v0, scaled).
+The time step keeps dt / tau_c (eq. 8 at v0) at the paper's 0.46 % (1e-6 s at 10 m/s), as sid's dt check asks.
+
+Measured (2026-12-18, phi0 0.591, c0 = 6.5 m/s by eq. 5 over this depth, c_w 9-15 m/s): F_m = 0.123, 0.320,
+0.994, 5.27 mN at 1.25, 2.5, 5, 10 m/s, exponent 1.79 +- 0.17, C_1 equivalent 0.6-2.0e-3: both checks fail.
+Below c0 the floor driver (at v0) falls behind the sound front, so the pulse that reaches the measurement region
+is the piston's, decaying along the channel (30-50x from 6-46 R to 122-158 R), and decaying faster the slower
+the impact: the exponent grows with distance, 1.32 at 6-46 R, 1.66 at 78-118 R, 2.2 at 122-158 R. Only
+v0 = 10 m/s (above c0) gives a steady driven wave (F_m flat along x, c_p = 9.2 m/s), at C_1 ~ 2e-3.
+usage: fm_v0_sweep.py SID WORKDIR [--length R] [--height R] [--speeds v1,v2,...] [--np P] [--reuse-bed]"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from sidtest import ENV  # noqa: E402
+
+ap = argparse.ArgumentParser()
+ap.add_argument("sid")
+ap.add_argument("work")
+ap.add_argument("--length", type=int, default=200)
+ap.add_argument("--height", type=int, default=40)
+ap.add_argument("--speeds", default="1.25,2.5,5,10")
+ap.add_argument("--np", type=int, default=2)
+ap.add_argument("--reuse-bed", action="store_true", help="keep WORKDIR/bed if it is there (development)")
+a = ap.parse_args()
+SID, WORK = os.path.abspath(a.sid), os.path.abspath(a.work)
+SPEEDS = [float(v) for v in a.speeds.split(",")]
+R, G, C1, C1_SD = 1.25e-3, 1.625, 7.3e-3, 3.2e-3
+CP_RANGE_R = (78.0, 158.0)
+if not a.reuse_bed:
+    shutil.rmtree(WORK, ignore_errors=True)
+os.makedirs(WORK, exist_ok=True)
+os.chdir(WORK)
+ok = True
+
+
+def check(name, good, detail=""):
+    global ok
+    print(f"{'ok' if good else 'FAIL'}: {name} {detail}", flush=True)
+    ok &= bool(good)
+
+
+def sid(*args, ranks=1):
+    cmd = ([SID] if ranks == 1 else ["mpirun", "--oversubscribe", "-np", str(ranks), SID]) + list(args)
+    p = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(cmd)} -> {p.returncode}\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
+    return p
+
+
+MATERIAL = f'[domain]\ngravity = {G}\n[[species]]\nname = "base"\n[interaction]\nrestitution = 0.55\n'
+if not os.path.exists("bed/summary.json"):
+    open("bed.toml", "w").write(MATERIAL + f'[prepare]\npreset = "medium"\nsize_in_radii = [{a.length}, 8, '
+                                f'{a.height}]\n[run]\nprogress_seconds = 60\n')
+    sid("prepare", "bed.toml", "-q", ranks=a.np)
+bed = json.load(open("bed/summary.json"))
+print(f"bed: {bed['grains']} grains, phi0 {bed['phi0']:.4f}, {a.length} R x 8 R x {a.height} R")
+
+pred = json.loads(sid("predict", "--set", f"gravity={G}", "--set", f"packing_fraction={bed['phi0']}",
+                      "--sweep", "piston_velocity=" + ",".join(map(str, SPEEDS)), "--format", "json").stdout)
+pred = {r["inputs"]["piston_velocity"]: r for r in pred["results"]}
+c0_bed = pred[SPEEDS[0]]["c0_mean"] * (a.height / 160.0) ** (1.0 / 6.0)  # eq. 5 ~ depth^(1/6); predict: 160 R
+
+
+def impact(v0):
+    name = f"v{v0:g}"
+    dt = 1e-6 * (10.0 / v0) ** 0.2  # tau_c ~ v0^(-1/5): dt / tau_c as the paper's runs at 10 m/s
+    # Until the front is past the measurement region: it runs at about max(v0, c0) (c_w measures ~1.3 c0).
+    t_end = 1.3 * (CP_RANGE_R[1] + 12) * R / max(v0, c0_bed)
+    if not os.path.exists(f"{name}/sensors.h5"):
+        open(name + ".toml", "w").write(MATERIAL + f'[run]\ninitial = "bed/bed.h5"\ntimestep = {dt!r}\n'
+                                        f'progress_seconds = 60\n[impact]\nv0 = {v0}\nmax_time = {t_end!r}\n')
+        sid("run", name + ".toml", "-q", ranks=a.np)
+    with h5py.File(f"{name}/sensors.h5", "r") as f:
+        xe, ze, peak = f["grid/x_edges"][()], f["grid/z_edges"][()], f["sensors/peak_force"][()]
+    xc_R = (0.5 * (xe[:-1] + xe[1:]) - xe[0]) / R
+    cols = (xc_R >= CP_RANGE_R[0]) & (xc_R <= CP_RANGE_R[1])
+    rows = np.arange(1, len(ze) - 2)  # below the top row, above the stretched floor row
+    sel = peak[np.ix_(cols, rows)]
+    found = sel > 0  # -1: the detector saw no peak there
+    per_row = [float(np.mean(sel[found[:, k], k])) if found[:, k].any() else float("nan")
+               for k in range(len(rows))]
+    all_rows = peak[cols, :]
+    depth_R = (ze[0] - 0.5 * (ze[rows] + ze[rows + 1])) / R
+    regions = {}  # diagnostics: the same mean over other column ranges (blast-loading zone, beyond c_p)
+    for lo, hi in ((6, 46), (50, 74), (78, 118), (122, 158), (162, a.length)):
+        part = peak[np.ix_((xc_R >= lo) & (xc_R <= hi), rows)]
+        regions[f"{lo}-{hi}"] = float(np.mean(part[part > 0])) if (part > 0).any() else float("nan")
+    return {"regions": regions, "v0": v0, "dt": dt, "F_m": float(np.mean(sel[found])), "found": int(found.sum()), "sensors": sel.size,
+            "F_m_all_rows": float(np.mean(all_rows[all_rows > 0])), "per_row": per_row,
+            "depth_R": depth_R.tolist(), "F_m3d": pred[v0]["F_m3d"]}
+
+
+res = [impact(v) for v in SPEEDS]
+json.dump(res, open("fm_v0_sweep.json", "w"), indent=1)
+print(f"rows used: depths {res[0]['depth_R'][0]:.0f}..{res[0]['depth_R'][-1]:.0f} R below the grain line; columns "
+      f"{CP_RANGE_R[0]:.0f}..{CP_RANGE_R[1]:.0f} R")
+print("   v0 (m/s)   F_m (N)    all rows   eq.12 band (N)          F_m/F_m3d(C_1=1)  peaks found")
+for r in res:
+    lo, hi = (r["F_m3d"] / C1 * c for c in (C1 - C1_SD, C1 + C1_SD))
+    print(f"   {r['v0']:7.3g}  {r['F_m']:.4e}  {r['F_m_all_rows']:.4e}  [{lo:.3e}, {hi:.3e}]  "
+          f"C_1 = {r['F_m'] / r['F_m3d'] * C1:.2e}  {r['found']}/{r['sensors']}")
+    print("            per row: " + " ".join(f"{f:.3e}" for f in r["per_row"]))
+for r in res:
+    check(f"v0 = {r['v0']:g}: the detector found the wavefront in most sensors of the region",
+          r["found"] >= 0.8 * r["sensors"], f"({r['found']}/{r['sensors']})")
+lv, lf = np.log([r["v0"] for r in res]), np.log([r["F_m"] for r in res])
+print("diagnostics, F_m over other column ranges (R from the piston; same rows), mN, and the fitted exponent:")
+for reg in res[0]["regions"]:
+    f = [r["regions"][reg] for r in res]
+    print(f"   {reg:>9s} R: " + " ".join(f"{x * 1e3:8.3f}" for x in f) +
+          f"   exponent {np.polyfit(lv, np.log(f), 1)[0]:.2f}")
+(slope, icpt), cov = np.polyfit(lv, lf, 1, cov=True) if len(res) > 3 else (np.polyfit(lv, lf, 1), np.zeros((2, 2)))
+slope_all = np.polyfit(lv, np.log([r["F_m_all_rows"] for r in res]), 1)[0]
+check("F_m ~ v0^(6/5): fitted exponent within 0.1 of 1.2 (eq. 11)", abs(slope - 1.2) <= 0.1,
+      f"(exponent {slope:.3f} +- {np.sqrt(cov[0, 0]):.3f}; all rows {slope_all:.3f})")
+for r in res:
+    lo, hi = (r["F_m3d"] / C1 * c for c in (C1 - C1_SD, C1 + C1_SD))
+    check(f"v0 = {r['v0']:g}: F_m within eq. 12's C_1 band", lo <= r["F_m"] <= hi,
+          f"(F_m {r['F_m']:.4e} N, band [{lo:.4e}, {hi:.4e}] N)")
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
