@@ -76,7 +76,7 @@ ParallelVoronoi parallel_voronoi_packing(std::span<const VoronoiParticle> owned,
   g.x_lo = win[0];
   g.x_hi = win[1];
   g.r_max = mx[0];
-  g.z_top = mx[1] + o.voronoi.lid_margin;
+  g.z_top = std::isfinite(o.z_top) ? o.z_top : mx[1] + o.voronoi.lid_margin;
   ParallelVoronoi out;
   VoronoiCells cells;
   double G = o.initial_ghost_width * g.r_max;

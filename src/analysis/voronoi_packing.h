@@ -92,6 +92,8 @@ struct VoronoiPackingOptions {
   VoronoiOptions voronoi;
   double initial_ghost_width = 6.0;  // r_max (parallel driver: doubled until every cell is exact)
   double max_ghost_width = 0;        // m; 0: no limit (the whole domain always gives exact cells)
+  double z_top = std::numeric_limits<double>::quiet_NaN();  // parallel driver: the lid (m); NaN: max(z + r)
+                                                            // + lid_margin. Every centre must lie below it.
 };
 
 // Surface height h_surface: x-y columns of column_width x column_width over the phi0 x range and the full

@@ -65,7 +65,7 @@ DepthPacking finish_depth_packing(std::span<const std::int64_t> sums, const Dept
 }
 
 nlohmann::json to_json(const DepthPacking& p) {
-  return {{"surface_m", p.surface},     {"floor_m", p.floor}, {"bin_m", p.bin},
+  return {{"surface_m", p.surface},     {"floor_m", p.floor}, {"bin_m", p.bin},  {"bulk_phi0", p.bulk_phi0},
           {"depth_top_m", p.depth_top}, {"phi", p.phi},       {"cells", p.count}};
 }
 
@@ -83,8 +83,6 @@ DilationProfile dilation_profile(const DepthPacking& start, const DepthPacking& 
   DilationProfile d;
   const std::size_t n = std::min(start.phi.size(), end.phi.size());
   double s0 = 0, s1 = 0;
-  bool run = true;  // still in the run of >1 % dilated bins from the surface down
-  std::size_t in_run = 0;
   for (std::size_t b = 0; b < n; ++b) {
     if (start.count[b] == 0 || end.count[b] == 0 || start.phi[b] <= 0) continue;  // no grains (raft)
     const double pct = (end.phi[b] - start.phi[b]) / start.phi[b] * 100.0;
@@ -93,14 +91,14 @@ DilationProfile dilation_profile(const DepthPacking& start, const DepthPacking& 
     // Weighted by the start's cells: the region's mean change as its grains see it.
     const double w = static_cast<double>(start.count[b]);
     s0 += start.phi[b] * w, s1 += end.phi[b] * w;
-    if (run && pct < -1.0) {
+    // z_SD: "the depth below the surface where the dilation profile last exceeds 1 %" (the deepest such bin).
+    if (pct < -1.0) {
       d.z_sd_over_R = std::min((b + 1) * start.bin, start.surface - start.floor) / base_radius;
-      ++in_run;
+      d.reaches_floor = true;  // provisionally: the deepest bin so far
     } else {
-      run = false;
+      d.reaches_floor = false;
     }
   }
-  d.reaches_floor = !d.percent.empty() && in_run == d.percent.size();
   d.mean_percent = s0 > 0 ? (s1 - s0) / s0 * 100.0 : 0.0;
   return d;
 }

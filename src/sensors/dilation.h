@@ -45,8 +45,9 @@ DepthPacking finish_depth_packing(std::span<const std::int64_t> sums, const Dept
 nlohmann::json to_json(const DepthPacking& p);
 DepthPacking depth_packing_from_json(const nlohmann::json& j);
 
-// %drho per depth bin (bins with grains in both), z_SD: the bottom of the run of bins from the surface down
-// whose dilation exceeds 1 % (0 when the top bin's does not; "n/a" when the run reaches the deepest bin).
+// %drho per depth bin (bins with grains in both), z_SD: the bottom of the deepest bin whose dilation exceeds
+// 1 % ("the depth ... where the dilation profile last exceeds 1 %"; 0 when none does; "n/a" when it is the
+// deepest bin: the dilation reaches the floor).
 struct DilationProfile {
   std::vector<double> depth_mid_over_R, percent;  // per bin
   double z_sd_over_R = 0;

@@ -16,6 +16,8 @@ SensorRecord::SensorRecord(const SensorGeometry& g, const SensorSettings& set, d
     const int c = static_cast<int>(std::floor(x * base_r_ / geo_.pitch()));
     if (geo_.columns() > 0) series_cols_.push_back(std::clamp(c, 0, geo_.columns() - 1));
   }
+  std::sort(series_cols_.begin(), series_cols_.end());  // two positions in one column: one series
+  series_cols_.erase(std::unique(series_cols_.begin(), series_cols_.end()), series_cols_.end());
   series_.assign(series_cols_.size(), {});
 }
 
@@ -106,6 +108,8 @@ nlohmann::json SensorRecord::results() const {
           {"sample_every_steps", every_},
           {"sample_interval_s", interval_},
           {"membership", set_.rule == SensorMembership::kWhole ? "whole" : "centre"},
+          {"cw_range_R", {set_.cw_range[0], set_.cw_range[1]}},
+          {"cp_range_R", {set_.cp_range[0], set_.cp_range[1]}},
           {"c_w_over_rows", mean_sd(cw)},
           {"c_p_over_rows", mean_sd(cp)},
           {"per_row", rows},
@@ -130,6 +134,13 @@ nlohmann::json SensorRecord::region_json() const {
   j["x_over_R"] = {reg.end > reg.begin ? (column_centre(reg.begin) - geo_.x_edge(0)) / base_r_ : 0.0,
                    reg.end > reg.begin ? (column_centre(reg.end - 1) - geo_.x_edge(0)) / base_r_ : 0.0};
   return j;
+}
+
+void SensorRecord::restore_series(const nlohmann::json& j) {
+  auto v = j.get<std::vector<std::vector<double>>>();
+  if (v.size() != series_cols_.size())
+    throw std::invalid_argument("the checkpoint's sensor time series are of other columns than series_x_R");
+  series_ = std::move(v);
 }
 
 nlohmann::json SensorRecord::state() const {

@@ -53,7 +53,7 @@ class SensorRecord {
   nlohmann::json state() const;  // the detectors, for a stop checkpoint
   void restore(const nlohmann::json& j);
   nlohmann::json series_state() const { return series_; }
-  void restore_series(const nlohmann::json& j) { series_ = j.get<std::vector<std::vector<double>>>(); }
+  void restore_series(const nlohmann::json& j);
 
  private:
   nlohmann::json region_json() const;

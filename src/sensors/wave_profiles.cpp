@@ -107,7 +107,7 @@ BlastLoading blast_loading(const SensorRecord& rec) {
     return b;
   }
   for (int c = peak + 1; c < g.columns(); ++c)
-    if (b.ratio[c] >= 0 && b.ratio[c] <= band) {
+    if (b.ratio[c] >= 0 && std::abs(b.ratio[c] - b.dsw.mean) <= 3.0 * b.dsw.sd) {
       b.end_x_over_R = b.x_over_R[c];
       return b;
     }

@@ -51,8 +51,9 @@ struct BlastLoading {
 BlastLoading blast_loading(const SensorRecord& rec);
 
 // The wavefront angle theta between the lateral direction and the front normal, from a plane fit of the
-// region's arrival times t = a + x / c + s (z_line - z): tan theta = c s, positive when the front reaches
-// depth before the surface. Per row from the row-mean delays (degrees).
+// region's arrival times t = a + x / c + s depth (depth below the grain line): tan theta = -c s, positive
+// when the front reaches depth before the surface (the front normal points up). Per row from the row-mean
+// delays (degrees).
 struct WavefrontAngle {
   double theta_deg = 0, speed = 0;  // overall; speed = the fit's c
   int points = 0;

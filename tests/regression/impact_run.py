@@ -120,6 +120,7 @@ check("blast-loading profile and end reported", len(bl["delta_m_over_delta_0"]) 
 check("wavefront angle from the arrival field", ang["theta_deg"] is not None, f"(theta {ang['theta_deg']:.2f} deg)")
 phi_start = dil["start_packing"]["phi"]
 check("dilation: the start's Voronoi phi in the region matches the bed's phi0 within 3 %",
+      s["assessment"]["theory"]["phi0_from"].startswith("the start's Voronoi") and
       abs(s["assessment"]["theory"]["phi0_used"] - bed["phi0"]) < 0.03 * bed["phi0"],
       f"(phi0 {s['assessment']['theory']['phi0_used']:.4f} vs bed {bed['phi0']:.4f}; %drho "
       f"{', '.join(f'{p:.1f}' for p in dil['percent_change'])}, z_SD {dil['z_SD_over_R']})")

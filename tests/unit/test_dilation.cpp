@@ -45,17 +45,20 @@ TEST(DepthPacking, BinsSumSphereAndCellVolumesByDepthBelowTheSurface) {
   EXPECT_EQ(p.count[2], 0);
 }
 
-TEST(Dilation, SurfaceLayerGivesZsdAtTheBottomOfTheDilatedRun) {
-  // -10 %, -5 %, -0.5 %, -3 % (deeper, after the run broke): z_SD = 8 R (two 4 R bins).
-  const DepthPacking a = profile({0.6, 0.6, 0.6, 0.6}), b = profile({0.54, 0.57, 0.597, 0.582});
+TEST(Dilation, ZsdIsTheBottomOfTheDeepestBinDilatedBeyondOnePercent) {
+  // -10 %, -5 %, -0.5 %, -3 %, +0.5 %: the profile last exceeds 1 % in the fourth 4 R bin: z_SD = 16 R.
+  const DepthPacking a = profile({0.6, 0.6, 0.6, 0.6, 0.6}), b = profile({0.54, 0.57, 0.597, 0.582, 0.603});
   const DilationProfile d = dilation_profile(a, b, R);
-  ASSERT_EQ(d.percent.size(), 4u);
+  ASSERT_EQ(d.percent.size(), 5u);
   EXPECT_NEAR(d.percent[0], -10.0, 1e-9);
   EXPECT_NEAR(d.percent[2], -0.5, 1e-9);
-  EXPECT_NEAR(d.z_sd_over_R, 8.0, 1e-9);
+  EXPECT_NEAR(d.z_sd_over_R, 16.0, 1e-9);
   EXPECT_FALSE(d.reaches_floor);
-  EXPECT_NEAR(d.mean_percent, (0.54 + 0.57 + 0.597 + 0.582 - 2.4) / 2.4 * 100, 1e-9);
+  EXPECT_NEAR(d.mean_percent, (0.54 + 0.57 + 0.597 + 0.582 + 0.603 - 3.0) / 3.0 * 100, 1e-9);
   EXPECT_NEAR(d.depth_mid_over_R[1], 6.0, 1e-9);
+  // Dilated down to the deepest bin: the dilation reaches the floor, z_SD is not applicable.
+  const DilationProfile deep = dilation_profile(profile({0.6, 0.6, 0.6}), profile({0.597, 0.6, 0.58}), R);
+  EXPECT_TRUE(deep.reaches_floor);
 }
 
 TEST(Dilation, WholeChannelLiftIsNotApplicableAndCompactionIsZero) {
@@ -92,4 +95,16 @@ TEST(SurfaceMarkers, TopGrainsPerColumnAndTheirHeightChange) {
   EXPECT_NEAR(h["per_column_percent_of_R"][0].get<double>(), -100.0, 1e-6);
   EXPECT_NEAR(h["per_column_percent_of_R"][1].get<double>(), 50.0, 1e-6);
   EXPECT_NEAR(h["dz_percent_of_R"]["mean"].get<double>(), -25.0, 1e-6);
+}
+
+TEST(DepthPacking, JsonRoundTripKeepsEveryField) {
+  DepthPacking p = profile({0.5, 0.6});
+  p.bulk_phi0 = 0.591;
+  p.floor = 1e-3;
+  const DepthPacking q = depth_packing_from_json(to_json(p));
+  EXPECT_EQ(q.bulk_phi0, p.bulk_phi0);
+  EXPECT_EQ(q.floor, p.floor);
+  EXPECT_EQ(q.surface, p.surface);
+  EXPECT_EQ(q.phi, p.phi);
+  EXPECT_EQ(q.count, p.count);
 }

@@ -21,7 +21,9 @@ import numpy as np
 run, out = sys.argv[1], sys.argv[2]
 os.makedirs(out, exist_ok=True)
 S = json.load(open(os.path.join(run, "summary.json")))
-sens, dil, A = S["sensors"], S.get("dilation"), S.get("assessment", {})
+sens, dil, A = S.get("sensors"), S.get("dilation"), S.get("assessment") or {}
+if not sens or not os.path.exists(os.path.join(run, "sensors.h5")):
+    sys.exit(f"{run}: no sensor results (an impact run with [sensors] enabled writes them)")
 T = A.get("theory", {})
 f = h5py.File(os.path.join(run, "sensors.h5"), "r")
 R = f.attrs.get("base_radius_m", None) or S["sensors"]["sensor_pitch_m"] / 4.0
@@ -42,7 +44,7 @@ for name, style in (("c_w", "--"), ("c_p", "-")):
     fits = [row[name] for row in sens["per_row"] if row[name]["points"] >= 3 and row[name]["speed_m_per_s"] > 0]
     if not fits:
         continue
-    lo, hi = (6, 46) if name == "c_w" else (78, 158)
+    lo, hi = sens.get(f"{name.replace('_', '')}_range_R", (6, 46) if name == "c_w" else (78, 158))
     sel = (x_R >= lo) & (x_R <= hi)
     t = peak_t[sel, :]
     good = t >= 0
