@@ -36,7 +36,7 @@ ap.add_argument("sid")
 ap.add_argument("work")
 ap.add_argument("--length", type=int, default=200)
 ap.add_argument("--height", type=int, default=40)
-ap.add_argument("--speeds", default="1.25,2.5,5,10")
+ap.add_argument("--speeds", default="10,20,40,80")
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--reuse-bed", action="store_true", help="keep WORKDIR/bed if it is there (development)")
 a = ap.parse_args()
@@ -79,15 +79,21 @@ pred = {r["inputs"]["piston_velocity"]: r for r in pred["results"]}
 c0_bed = pred[SPEEDS[0]]["c0_mean"] * (a.height / 160.0) ** (1.0 / 6.0)  # eq. 5 ~ depth^(1/6); predict: 160 R
 
 
+DT_OVER_TAU_C = 0.0046  # the paper's dt / tau_c (1e-6 s at 10 m/s), below its 1 % bound
+
+
 def impact(v0):
     name = f"v{v0:g}"
-    dt = 1e-6 * (10.0 / v0) ** 0.2  # tau_c ~ v0^(-1/5): dt / tau_c as the paper's runs at 10 m/s
-    # Until the front is past the measurement region: it runs at about max(v0, c0) (c_w measures ~1.3 c0).
-    t_end = 1.3 * (CP_RANGE_R[1] + 12) * R / max(v0, c0_bed)
+    dt = DT_OVER_TAU_C * pred[v0]["tau_c"]  # tau_c (eq. 8) at this v0: ~ v0^(-1/5)
+    # The driver (at v0) crossing the channel plus 10 %: the front runs ahead of it (c_p > v0 in the DSW regime),
+    # so F_m, read as the wave passes, is in by then; no need to wait for the landing.
+    t_end = 1.1 * a.length * R / v0
     if not os.path.exists(f"{name}/sensors.h5"):
         open(name + ".toml", "w").write(MATERIAL + f'[run]\ninitial = "bed/bed.h5"\ntimestep = {dt!r}\n'
                                         f'progress_seconds = 60\n[impact]\nv0 = {v0}\nmax_time = {t_end!r}\n')
         sid("run", name + ".toml", "-q", ranks=a.np)
+    summ = json.load(open(f"{name}/summary.json"))
+    c_p = summ["sensors"]["c_p_over_rows"]
     with h5py.File(f"{name}/sensors.h5", "r") as f:
         xe, ze, peak = f["grid/x_edges"][()], f["grid/z_edges"][()], f["sensors/peak_force"][()]
     xc_R = (0.5 * (xe[:-1] + xe[1:]) - xe[0]) / R
@@ -103,7 +109,9 @@ def impact(v0):
     for lo, hi in ((6, 46), (50, 74), (78, 118), (122, 158), (162, a.length)):
         part = peak[np.ix_((xc_R >= lo) & (xc_R <= hi), rows)]
         regions[f"{lo}-{hi}"] = float(np.mean(part[part > 0])) if (part > 0).any() else float("nan")
-    return {"regions": regions, "v0": v0, "dt": dt, "F_m": float(np.mean(sel[found])), "found": int(found.sum()), "sensors": sel.size,
+    return {"regions": regions, "v0": v0, "dt": dt, "dt_over_tau_c": dt / pred[v0]["tau_c"], "t_end": t_end,
+            "c_p": c_p["mean"], "c_p_sd": c_p["sd"], "front_speed": summ["impact"]["front_speed_m_per_s"],
+            "max_overlap_over_R": summ.get("max_overlap_over_radius"), "wall_s": summ.get("wall_time_s"), "F_m": float(np.mean(sel[found])), "found": int(found.sum()), "sensors": sel.size,
             "F_m_all_rows": float(np.mean(all_rows[all_rows > 0])), "per_row": per_row,
             "depth_R": depth_R.tolist(), "F_m3d": pred[v0]["F_m3d"]}
 
@@ -112,12 +120,19 @@ res = [impact(v) for v in SPEEDS]
 json.dump(res, open("fm_v0_sweep.json", "w"), indent=1)
 print(f"rows used: depths {res[0]['depth_R'][0]:.0f}..{res[0]['depth_R'][-1]:.0f} R below the grain line; columns "
       f"{CP_RANGE_R[0]:.0f}..{CP_RANGE_R[1]:.0f} R")
+print(f"bed c0 ~ {c0_bed:.2f} m/s (eq. 5 at this depth); every v0 should be above it (the DSW regime, c_p ~ v0)")
+print("   v0 (m/s)  dt (s)     dt/tau_c  t_end (s)  c_p (m/s)       front (m/s)  wall (s)")
+for r in res:
+    print(f"   {r['v0']:7.3g}  {r['dt']:.3e}  {100 * r['dt_over_tau_c']:.2f} %  {r['t_end']:.3e}  "
+          f"{r['c_p']:6.2f} +- {r['c_p_sd']:.2f}  {r['front_speed']:8.2f}  {r['wall_s'] or 0:8.0f}")
 print("   v0 (m/s)   F_m (N)    all rows   eq.12 band (N)          F_m/F_m3d(C_1=1)  peaks found")
 for r in res:
     lo, hi = (r["F_m3d"] / C1 * c for c in (C1 - C1_SD, C1 + C1_SD))
     print(f"   {r['v0']:7.3g}  {r['F_m']:.4e}  {r['F_m_all_rows']:.4e}  [{lo:.3e}, {hi:.3e}]  "
           f"C_1 = {r['F_m'] / r['F_m3d'] * C1:.2e}  {r['found']}/{r['sensors']}")
     print("            per row: " + " ".join(f"{f:.3e}" for f in r["per_row"]))
+check("every v0 above the bed's c0 (the DSW regime the relation is about)", min(SPEEDS) > c0_bed,
+      f"(c0 {c0_bed:.2f} m/s)")
 for r in res:
     check(f"v0 = {r['v0']:g}: the detector found the wavefront in most sensors of the region",
           r["found"] >= 0.8 * r["sensors"], f"({r['found']}/{r['sensors']})")
