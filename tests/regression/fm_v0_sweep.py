@@ -1,22 +1,26 @@
 #!/usr/bin/python3
 """F_m against v0 (issue 11): the wavefront force of the paper's eq. 11/12, F_m,3D = C_1 k (5 m v0^2 / (4 k))^(3/5),
-grows as v0^(6/5). On one medium bed prepared here (LENGTH R x 8 R x HEIGHT R, base grains, lunar g), impacts at
-speeds spanning a factor 8; per run F_m is the authors' measure: the mean over sensors of the peak lateral force
-(sensors.h5 /sensors/peak_force, the first |mean F_x| maximum above threshold = the wavefront) over the
-measurement region (the columns of the c_p fit, 78..158 R from the piston, past the blast-loading zone) and over
-the depth rows below the top one down to the last whole row (the top row holds the sparse, lofting surface
-grains; the bottom row is stretched to the floor and holds the frozen raft and the sliding driver, whose
-force is the floor drive, not the wavefront). Checked against the paper, not against sid:
+grows as v0^(6/5); the relation is for the driven (DSW) wavefront, so the speeds are all above the bed's c0
+(~6.4 m/s, eq. 5 at this depth): 10, 20, 40, 80 m/s, a factor 8 (the paper's own sweep spans 1-360 m/s). On one
+medium bed prepared here (LENGTH R x 8 R x HEIGHT R, base grains, lunar g); per run F_m is the authors' measure:
+the mean over sensors of the peak lateral force (sensors.h5 /sensors/peak_force, the first |mean F_x| maximum
+above threshold = the wavefront) over the measurement region (the columns of the c_p fit, 78..158 R from the
+piston, past the blast-loading zone) and over the depth rows below the top one down to the last whole row (the
+top row holds the sparse, lofting surface grains; the bottom row is stretched to the floor and holds the frozen
+raft and the sliding driver, whose force is the floor drive, not the wavefront). Checked against the paper:
   - the least-squares exponent of log F_m against log v0 is 6/5 within 0.1 (eq. 11);
   - every F_m lies within the band of eq. 12's C_1 = (7.3 +- 3.2) 1e-3 (sid predict F_m3d at that v0, scaled).
-The time step keeps dt / tau_c (eq. 8 at v0) at the paper's 0.46 % (1e-6 s at 10 m/s), as sid's dt check asks.
+dt = 0.46 % of tau_c (eq. 8 at each v0; the paper's ratio, below its 1 %); each run ends ([impact] max_time)
+when the driver has crossed the channel plus 10 % (1.1 L / v0): F_m is read as the wave passes.
 
-Measured (2026-12-18, phi0 0.591, c0 = 6.5 m/s by eq. 5 over this depth, c_w 9-15 m/s): F_m = 0.123, 0.320,
-0.994, 5.27 mN at 1.25, 2.5, 5, 10 m/s, exponent 1.79 +- 0.17, C_1 equivalent 0.6-2.0e-3: both checks fail.
-Below c0 the floor driver (at v0) falls behind the sound front, so the pulse that reaches the measurement region
-is the piston's, decaying along the channel (30-50x from 6-46 R to 122-158 R), and decaying faster the slower
-the impact: the exponent grows with distance, 1.32 at 6-46 R, 1.66 at 78-118 R, 2.2 at 122-158 R. Only
-v0 = 10 m/s (above c0) gives a steady driven wave (F_m flat along x, c_p = 9.2 m/s), at C_1 ~ 2e-3.
+Measured (2026-12-19, phi0 0.591, c_m 47 m/s, ~4 min on 2 cores): c_p = 9.1, 18.7, 35.8 +- 5.8, 65 +- 18 m/s
+(c_p ~ v0); F_m = 5.27, 24.3, 3.96, 0.40 mN at 10, 20, 40, 80 m/s: exponent -1.38 +- 0.92, C_1 equivalent
+2.0e-3, 4.0e-3, 2.9e-4, 1.3e-5, and at 80 m/s the detector finds a peak in 112/168 sensors: the checks fail.
+Only near the piston (6-46 R, the blast-loading zone) does F_m follow v0^1.21 (87-1022 mN, C_1 ~ 3.3e-2); the
+exponent falls with distance (0.60 at 50-74 R, -1.56 at 78-118 R, -1.20 at 122-158 R): at 40 and 80 m/s
+(~c_m and above) the wave reaching the region is weak and spread, the first peak (F_m) a precursor 0.5-0.6 ms
+ahead of the largest force, and even that (max |F|: 19, 63, 56, 41 mN) falls above 20 m/s. The 200 R x 40 R
+channel does not hold a steady driven front at these speeds; the paper's is 1600 R long.
 usage: fm_v0_sweep.py SID WORKDIR [--length R] [--height R] [--speeds v1,v2,...] [--np P] [--reuse-bed]"""
 import argparse
 import json
@@ -96,6 +100,7 @@ def impact(v0):
     c_p = summ["sensors"]["c_p_over_rows"]
     with h5py.File(f"{name}/sensors.h5", "r") as f:
         xe, ze, peak = f["grid/x_edges"][()], f["grid/z_edges"][()], f["sensors/peak_force"][()]
+        other = {k: f["sensors/" + k][()] for k in ("f_max", "filtered_peak_force", "peak_time", "f_max_time")}
     xc_R = (0.5 * (xe[:-1] + xe[1:]) - xe[0]) / R
     cols = (xc_R >= CP_RANGE_R[0]) & (xc_R <= CP_RANGE_R[1])
     rows = np.arange(1, len(ze) - 2)  # below the top row, above the stretched floor row
@@ -109,7 +114,8 @@ def impact(v0):
     for lo, hi in ((6, 46), (50, 74), (78, 118), (122, 158), (162, a.length)):
         part = peak[np.ix_((xc_R >= lo) & (xc_R <= hi), rows)]
         regions[f"{lo}-{hi}"] = float(np.mean(part[part > 0])) if (part > 0).any() else float("nan")
-    return {"regions": regions, "v0": v0, "dt": dt, "dt_over_tau_c": dt / pred[v0]["tau_c"], "t_end": t_end,
+    alt = {k: float(np.mean(v[np.ix_(cols, rows)][found])) for k, v in other.items()}  # diagnostics
+    return {"alt": alt, "regions": regions, "v0": v0, "dt": dt, "dt_over_tau_c": dt / pred[v0]["tau_c"], "t_end": t_end,
             "c_p": c_p["mean"], "c_p_sd": c_p["sd"], "front_speed": summ["impact"]["front_speed_m_per_s"],
             "max_overlap_over_R": summ.get("max_overlap_over_radius"), "wall_s": summ.get("wall_time_s"), "F_m": float(np.mean(sel[found])), "found": int(found.sum()), "sensors": sel.size,
             "F_m_all_rows": float(np.mean(all_rows[all_rows > 0])), "per_row": per_row,
@@ -142,6 +148,11 @@ for reg in res[0]["regions"]:
     f = [r["regions"][reg] for r in res]
     print(f"   {reg:>9s} R: " + " ".join(f"{x * 1e3:8.3f}" for x in f) +
           f"   exponent {np.polyfit(lv, np.log(f), 1)[0]:.2f}")
+print("diagnostics, same region: max |F| over the run, filtered peak (mN), first-peak and max-|F| times (ms):")
+for r in res:
+    al = r["alt"]
+    print(f"   {r['v0']:7.3g}  f_max {al['f_max'] * 1e3:8.3f}  filtered {al['filtered_peak_force'] * 1e3:8.3f}  "
+          f"t_peak {al['peak_time'] * 1e3:.3f}  t_f_max {al['f_max_time'] * 1e3:.3f}")
 (slope, icpt), cov = np.polyfit(lv, lf, 1, cov=True) if len(res) > 3 else (np.polyfit(lv, lf, 1), np.zeros((2, 2)))
 slope_all = np.polyfit(lv, np.log([r["F_m_all_rows"] for r in res]), 1)[0]
 check("F_m ~ v0^(6/5): fitted exponent within 0.1 of 1.2 (eq. 11)", abs(slope - 1.2) <= 0.1,
