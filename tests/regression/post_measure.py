@@ -80,7 +80,7 @@ check("dump local: the authors' columns", lhead[2] == "ITEM: NUMBER OF ENTRIES" 
       lhead[8].split() == "ITEM: ENTRIES c_deltas[1] c_deltas[2] c_deltas[4]".split())
 
 # stress/atom against an independent sum: per grain far from the piston (the bed at rest, so the damping is
-# negligible), the trace of the pair virial is sum over its contacts of 1/2 |x_i - x_j| F_n (the tangential
+# negligible; checked below per grain), the trace of the pair virial is sum over its contacts of 1/2 |x_i - x_j| F_n (the tangential
 # force is perpendicular to the branch vector), F_n = 4/3 E* sqrt(R* delta) delta - k_c pi (R delta - delta^2/4)
 # (Hertz and SJKR cohesion of the base material, PHYSICS.md 2.2-2.3), from the local dump's overlaps and the
 # positions. Frozen raft grains feel no pair force: not compared.
@@ -92,6 +92,13 @@ row = {int(r[0]): r for r in a}
 E, NU, KC = 5e6, 0.2, 1000.0
 e_star = E / (2 * (1 - NU * NU))
 trace = {i: 0.0 for i in row}
+# "At rest" made explicit: a grain is compared only if it and all its partners move slower than 1 mm/s (the
+# normal damping force, which the sum leaves out, scales with their relative speed).
+speed = {i: float(np.linalg.norm(r[5:8])) for i, r in row.items()}
+moving = {i: speed[i] for i in row}
+for i, j, d in c:
+    moving[int(i)] = max(moving[int(i)], speed[int(j)])
+    moving[int(j)] = max(moving[int(j)], speed[int(i)])
 for i, j, d in c:
     dx = row[int(i)][2:5] - row[int(j)][2:5]
     dx[1] -= width * round(dx[1] / width)
@@ -101,7 +108,7 @@ for i, j, d in c:
     trace[int(j)] += w
 worst, n = 0.0, 0
 for i, r in row.items():
-    if r[2] < 40 * R or not np.any(r[9:12]) or trace[i] == 0:
+    if r[2] < 40 * R or not np.any(r[9:12]) or trace[i] == 0 or moving[i] > 1e-3:
         continue
     dump_trace = -r[13:16].sum() - r[12] * (r[5:8] ** 2).sum()
     worst = max(worst, abs(dump_trace - trace[i]) / trace[i])
