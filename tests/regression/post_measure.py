@@ -92,7 +92,7 @@ row = {int(r[0]): r for r in a}
 E, NU, KC = 5e6, 0.2, 1000.0
 e_star = E / (2 * (1 - NU * NU))
 trace = {i: 0.0 for i in row}
-# "At rest" made explicit: a grain is compared only if it and all its partners move slower than 1 mm/s (the
+# "At rest" made explicit: a grain is compared only if it and all its partners move slower than 0.1 mm/s (the
 # normal damping force, which the sum leaves out, scales with their relative speed).
 speed = {i: float(np.linalg.norm(r[5:8])) for i, r in row.items()}
 moving = {i: speed[i] for i in row}
@@ -106,9 +106,12 @@ for i, j, d in c:
     w = 0.5 * np.linalg.norm(dx) * fn
     trace[int(i)] += w
     trace[int(j)] += w
+# Near the surface the contact forces are tiny and a creep of 0.1 mm/s makes the damping a percent of them:
+# grains at least 4 R below the highest centre only.
+z_top = max(r[4] for r in row.values())
 worst, n = 0.0, 0
 for i, r in row.items():
-    if r[2] < 40 * R or not np.any(r[9:12]) or trace[i] == 0 or moving[i] > 1e-3:
+    if r[2] < 40 * R or not np.any(r[9:12]) or trace[i] == 0 or moving[i] > 1e-4 or r[4] > z_top - 4 * R:
         continue
     dump_trace = -r[13:16].sum() - r[12] * (r[5:8] ** 2).sum()
     worst = max(worst, abs(dump_trace - trace[i]) / trace[i])
