@@ -1,6 +1,6 @@
 // The wave's profiles (issue 11) on synthetic detector fields with a known answer: a blast-loading zone of
-// known end, a flat profile (no zone), an outburst inside the region, a tilted plane front of known angle, and
-// the region means against the values planted in the middle half only.
+// known end, a flat profile (no zone), an outburst inside the region, a tilted plane front of known angle,
+// and the region means against the values planted in the middle half only.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,7 +32,9 @@ SensorRecord record_with(Fill fill) {
   return rec;
 }
 
-double centre_over_R(int c) { return 4.0 * c + 2.0; }
+double centre_over_R(int c) {
+  return 4.0 * c + 2.0;
+}
 
 }  // namespace
 
@@ -52,18 +54,16 @@ TEST(BlastLoading, EndIsTheFirstColumnBackInsideTheDswBand) {
 }
 
 TEST(BlastLoading, FlatProfileHasNoZoneAndSaysWhy) {
-  const SensorRecord rec = record_with([](int c, int, SensorDetector& d) {
-    d.delta_m = (1.0 + 0.05 * std::sin(c)) * d.delta_0;
-  });
+  const SensorRecord rec =
+      record_with([](int c, int, SensorDetector& d) { d.delta_m = (1.0 + 0.05 * std::sin(c)) * d.delta_0; });
   const BlastLoading b = blast_loading(rec);
   EXPECT_LT(b.end_x_over_R, 0);
   EXPECT_NE(b.none_reason.find("no blast-loading zone"), std::string::npos);
 }
 
 TEST(BlastLoading, OutburstInsideTheRegionIsNotABlastZone) {
-  const SensorRecord rec = record_with([](int c, int, SensorDetector& d) {
-    d.delta_m = (c == 25 ? 30.0 : 1.0 + 0.01 * (c % 3)) * d.delta_0;
-  });
+  const SensorRecord rec = record_with(
+      [](int c, int, SensorDetector& d) { d.delta_m = (c == 25 ? 30.0 : 1.0 + 0.01 * (c % 3)) * d.delta_0; });
   const BlastLoading b = blast_loading(rec);
   EXPECT_LT(b.end_x_over_R, 0);
   EXPECT_NE(b.none_reason.find("inside the measurement region"), std::string::npos);
