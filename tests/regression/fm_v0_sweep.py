@@ -26,14 +26,13 @@ import argparse
 import json
 import os
 import shutil
-import subprocess
 import sys
 
 import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from sidtest import ENV  # noqa: E402
+from sidtest import Checks, sid_runner  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("sid")
@@ -52,21 +51,12 @@ if not a.reuse_bed:
     shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK, exist_ok=True)
 os.chdir(WORK)
-ok = True
+check = Checks()
 
 
-def check(name, good, detail=""):
-    global ok
-    print(f"{'ok' if good else 'FAIL'}: {name} {detail}", flush=True)
-    ok &= bool(good)
 
 
-def sid(*args, ranks=1):
-    cmd = ([SID] if ranks == 1 else ["mpirun", "--oversubscribe", "-np", str(ranks), SID]) + list(args)
-    p = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
-    if p.returncode != 0:
-        sys.exit(f"FAIL: {' '.join(cmd)} -> {p.returncode}\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
-    return p
+sid = sid_runner(SID)
 
 
 MATERIAL = f'[domain]\ngravity = {G}\n[[species]]\nname = "base"\n[interaction]\nrestitution = 0.55\n'
@@ -161,5 +151,4 @@ for r in res:
     lo, hi = (r["F_m3d"] / C1 * c for c in (C1 - C1_SD, C1 + C1_SD))
     check(f"v0 = {r['v0']:g}: F_m within eq. 12's C_1 band", lo <= r["F_m"] <= hi,
           f"(F_m {r['F_m']:.4e} N, band [{lo:.4e}, {hi:.4e}] N)")
-print("PASS" if ok else "FAIL")
-sys.exit(0 if ok else 1)
+check.finish()

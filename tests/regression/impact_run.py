@@ -23,28 +23,19 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from sidtest import ENV  # noqa: E402
+from sidtest import Checks, ENV, sid_runner  # noqa: E402
 
 SID, WORK = sys.argv[1], os.path.abspath(sys.argv[2])
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
 os.chdir(WORK)
 R, V0, G, HEIGHT_R = 1.25e-3, 12.0, 9.81, 20
-ok = True
+check = Checks()
 
 
-def check(name, good, detail=""):
-    global ok
-    print(f"{'ok' if good else 'FAIL'}: {name} {detail}")
-    ok &= bool(good)
 
 
-def sid(*args, ranks=1, check_rc=True):
-    cmd = ([SID] if ranks == 1 else ["mpirun", "--oversubscribe", "-np", str(ranks), SID]) + list(args)
-    p = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
-    if check_rc and p.returncode != 0:
-        sys.exit(f"FAIL: {' '.join(cmd)} -> {p.returncode}\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
-    return p
+sid = sid_runner(SID)
 
 
 open("bed.toml", "w").write(f'[domain]\ngravity = {G}\n[prepare]\npreset = "medium"\n'
@@ -159,5 +150,4 @@ for n in (2, 3, 4):
     check(f"{n} ranks: final state, front record, sensor results, dilation and series bit for bit",
           same_state and nn["impact"] == imp and nn["sensors"] == sens and nn["dilation"] == dil and
           np.array_equal(series_n, ts))
-print("PASS" if ok else "FAIL")
-sys.exit(0 if ok else 1)
+check.finish()

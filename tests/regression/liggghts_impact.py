@@ -26,7 +26,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from sidtest import ENV, read_dump  # noqa: E402
+from sidtest import Checks, ENV, read_dump  # noqa: E402
 
 SID, WORK = sys.argv[1], os.path.abspath(sys.argv[2])
 V0 = float(sys.argv[3]) if len(sys.argv) > 3 else 12.0
@@ -35,13 +35,9 @@ TOL = 0.10
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
 os.chdir(WORK)
-ok = True
+check = Checks()
 
 
-def check(name, good, detail=""):
-    global ok
-    print(f"{'ok' if good else 'FAIL'}: {name} {detail}", flush=True)
-    ok &= bool(good)
 
 
 def run(cmd, cwd=None, log=None):
@@ -201,5 +197,4 @@ if "blast_loading" in sens and "blast_loading" in m:  # both summaries report th
         check("the blast-loading end: both find one, or neither", bl_sid is None and bl_lig is None,
               f"(sid {bl_sid}: {sens['blast_loading'].get('none_reason', '')}; LIGGGHTS {bl_lig}: "
               f"{m['blast_loading'].get('none_reason', '')})")
-print("PASS" if ok else "FAIL")
-sys.exit(0 if ok else 1)
+check.finish()

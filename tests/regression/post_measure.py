@@ -23,28 +23,19 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from sidtest import ENV  # noqa: E402
+from sidtest import Checks, ENV, sid_runner  # noqa: E402
 
 SID, WORK = sys.argv[1], os.path.abspath(sys.argv[2])
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
 os.chdir(WORK)
 R, V0, G, EVERY = 1.25e-3, 12.0, 9.81, 125
-ok = True
+check = Checks()
 
 
-def check(name, good, detail=""):
-    global ok
-    print(f"{'ok' if good else 'FAIL'}: {name} {detail}")
-    ok &= bool(good)
 
 
-def sid(*args, ranks=1, check_rc=True):
-    cmd = ([SID] if ranks == 1 else ["mpirun", "--oversubscribe", "-np", str(ranks), SID]) + list(args)
-    p = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
-    if check_rc and p.returncode != 0:
-        sys.exit(f"FAIL: {' '.join(cmd)} -> {p.returncode}\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
-    return p
+sid = sid_runner(SID)
 
 
 open("bed.toml", "w").write(f'[domain]\ngravity = {G}\n[prepare]\npreset = "medium"\n'
@@ -220,5 +211,4 @@ cp_lg = [r["c_p"]["speed_m_per_s"] for r in json.load(open("measured_lig/summary
 check("LIGGGHTS-style text (6 digits, any order): peak times of most sensors and c_p per row within 1 %",
       same > 0.9 and all(abs(a - b) <= 0.01 * abs(a) for a, b in zip(cp_in, cp_lg)),
       f"({100 * same:.0f} % of sensors the same peak time; c_p {', '.join(f'{x:.3f}' for x in cp_lg)} m/s)")
-print("PASS" if ok else "FAIL")
-sys.exit(0 if ok else 1)
+check.finish()

@@ -2,6 +2,8 @@
 config and piston-impact selection in sid's TOML, a full-precision dump reader and the force comparison used
 against LIGGGHTS."""
 import os
+import subprocess
+import sys
 
 import numpy as np
 
@@ -70,3 +72,33 @@ read_data {data_file}
 neighbor {skin!r} bin
 neigh_modify delay 0
 """
+
+
+class Checks:
+    """Named pass / fail lines of a scripted test: `check(name, good, detail)`, then `check.finish()` prints PASS
+    or FAIL and exits 0 or 1."""
+
+    def __init__(self):
+        self.ok = True
+
+    def __call__(self, name, good, detail=""):
+        print(f"{'ok' if good else 'FAIL'}: {name} {detail}", flush=True)
+        self.ok &= bool(good)
+
+    def finish(self):
+        print("PASS" if self.ok else "FAIL")
+        sys.exit(0 if self.ok else 1)
+
+
+def sid_runner(binary):
+    """`sid(*args, ranks=1, check_rc=True)`: runs the binary (under mpirun with ranks > 1) with ENV; a failing
+    command ends the test with its output, unless check_rc is off."""
+
+    def sid(*args, ranks=1, check_rc=True):
+        cmd = ([binary] if ranks == 1 else ["mpirun", "--oversubscribe", "-np", str(ranks), binary]) + list(args)
+        p = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
+        if check_rc and p.returncode != 0:
+            sys.exit(f"FAIL: {' '.join(cmd)} -> {p.returncode}\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
+        return p
+
+    return sid
