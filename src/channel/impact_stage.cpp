@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "sensors/wave_profiles.h"
+#include "sensors/wave_profiles.h"
 #include "theory/sound_speed.h"
 
 namespace sid {
@@ -169,14 +171,10 @@ void ImpactStage::leave(Simulation& sim) {
   const Domain& d = sim.settings().domain;
   const double pitch = sensor_pitch(sensor_settings_.value_or(SensorSettings{}), base_r_);
   const SensorGeometry columns(d.lo[0], d.hi[0], d.lo[2], d.hi[2], pitch);
-  // The measurement region's columns: centres in the middle half.
-  int c0 = columns.columns(), c1 = 0;
-  for (int c = 0; c < columns.columns(); ++c) {
-    const double xc = 0.5 * (columns.x_edge(c) + columns.x_edge(c + 1)) - d.lo[0];
-    if (xc >= 0.25 * d.length(0) && xc <= 0.75 * d.length(0)) c0 = std::min(c0, c), c1 = std::max(c1, c + 1);
-  }
+  const ColumnRange region = measurement_region(columns);
   dilation_ = to_json(dilation_profile(start, end, base_r_));
-  dilation_["height_change"] = height_change(markers_, tops, columns.columns(), c0, c1, base_r_);
+  dilation_["height_change"] =
+      height_change(markers_, tops, columns.columns(), region.begin, region.end, base_r_);
   dilation_["start_packing"] = start_packing_;
   dilation_["end_packing"] = to_json(end);
 }

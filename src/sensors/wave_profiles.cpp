@@ -8,11 +8,14 @@
 namespace sid {
 
 ColumnRange measurement_region(const SensorRecord& rec) {
-  const SensorGeometry& g = rec.geometry();
+  return measurement_region(rec.geometry());
+}
+
+ColumnRange measurement_region(const SensorGeometry& g) {
   const double lo = g.x_edge(0), L = g.x_edge(g.columns()) - lo;
   ColumnRange r{g.columns(), 0};
   for (int c = 0; c < g.columns(); ++c) {
-    const double x = rec.column_centre(c) - lo;
+    const double x = 0.5 * (g.x_edge(c) + g.x_edge(c + 1)) - lo;
     if (x >= 0.25 * L && x <= 0.75 * L) r.begin = std::min(r.begin, c), r.end = std::max(r.end, c + 1);
   }
   if (r.end <= r.begin) r = {0, 0};

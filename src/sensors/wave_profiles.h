@@ -17,6 +17,7 @@ struct ColumnRange {
   int begin = 0, end = 0;  // [begin, end)
 };
 ColumnRange measurement_region(const SensorRecord& rec);
+ColumnRange measurement_region(const SensorGeometry& g);
 
 // Mean and sample spread of the values that were seen (the paper's error bars are spreads).
 struct Spread {
