@@ -39,14 +39,18 @@ ap.add_argument("sid")
 ap.add_argument("work")
 ap.add_argument("--length", type=int, default=200)
 ap.add_argument("--height", type=int, default=40)
-ap.add_argument("--speeds", default="10,20,40,80")
+ap.add_argument("--speeds", default="1,3.16227766,5.62341325,7.49894209,10")
 ap.add_argument("--np", type=int, default=2)
+ap.add_argument("--until", choices=("front", "driver"), default="front",
+                help="end each run when the front (default) or the floor driver has crossed the channel")
+ap.add_argument("--region", default="", help="columns x/R lo,hi of the F_m mean (default: the middle half)")
 ap.add_argument("--reuse-bed", action="store_true", help="keep WORKDIR/bed if it is there (development)")
 a = ap.parse_args()
 SID, WORK = os.path.abspath(a.sid), os.path.abspath(a.work)
 SPEEDS = [float(v) for v in a.speeds.split(",")]
 R, G, C1, C1_SD = 1.25e-3, 1.625, 7.3e-3, 3.2e-3
-CP_RANGE_R = (78.0, 158.0)
+# The paper's measurement region: the middle half of the channel (x/R from the piston wall).
+CP_RANGE_R = tuple(float(x) for x in a.region.split(",")) if a.region else (0.25 * a.length, 0.75 * a.length)
 if not a.reuse_bed:
     shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK, exist_ok=True)
@@ -79,9 +83,9 @@ DT_OVER_TAU_C = 0.0046  # the paper's dt / tau_c (1e-6 s at 10 m/s), below its 1
 def impact(v0):
     name = f"v{v0:g}"
     dt = DT_OVER_TAU_C * pred[v0]["tau_c"]  # tau_c (eq. 8) at this v0: ~ v0^(-1/5)
-    # The driver (at v0) crossing the channel plus 10 %: the front runs ahead of it (c_p > v0 in the DSW regime),
-    # so F_m, read as the wave passes, is in by then; no need to wait for the landing.
-    t_end = 1.1 * a.length * R / v0
+    # The front crossing the channel, with margin: it runs at about max(v0, c0) (c_p ~ v0 above c0, ~c0 below;
+    # the paper's c_p 7.06 m/s at v0 = 1 m/s, c0 7.35); F_m is read as the wave passes, no need for the landing.
+    t_end = 1.3 * a.length * R / max(v0, c0_bed) if a.until == "front" else 1.1 * a.length * R / v0
     if not os.path.exists(f"{name}/sensors.h5"):
         open(name + ".toml", "w").write(MATERIAL + f'[run]\ninitial = "bed/bed.h5"\ntimestep = {dt!r}\n'
                                         f'progress_seconds = 60\n[impact]\nv0 = {v0}\nmax_time = {t_end!r}\n')
@@ -101,9 +105,10 @@ def impact(v0):
     all_rows = peak[cols, :]
     depth_R = (ze[0] - 0.5 * (ze[rows] + ze[rows + 1])) / R
     regions = {}  # diagnostics: the same mean over other column ranges (blast-loading zone, beyond c_p)
-    for lo, hi in ((6, 46), (50, 74), (78, 118), (122, 158), (162, a.length)):
+    L = a.length
+    for lo, hi in ((6, 0.2 * L), (0.2 * L, 0.4 * L), (0.4 * L, 0.6 * L), (0.6 * L, 0.8 * L), (0.8 * L, L)):
         part = peak[np.ix_((xc_R >= lo) & (xc_R <= hi), rows)]
-        regions[f"{lo}-{hi}"] = float(np.mean(part[part > 0])) if (part > 0).any() else float("nan")
+        regions[f"{lo:.0f}-{hi:.0f}"] = float(np.mean(part[part > 0])) if (part > 0).any() else float("nan")
     alt = {k: float(np.mean(v[np.ix_(cols, rows)][found])) for k, v in other.items()}  # diagnostics
     return {"alt": alt, "regions": regions, "v0": v0, "dt": dt, "dt_over_tau_c": dt / pred[v0]["tau_c"], "t_end": t_end,
             "c_p": c_p["mean"], "c_p_sd": c_p["sd"], "front_speed": summ["impact"]["front_speed_m_per_s"],
