@@ -41,3 +41,6 @@ file(GLOB SID_VIZ_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viz/*.cmak
 foreach(f ${SID_VIZ_TESTS})
   include(${f})
 endforeach()
+
+# A real Slurm on localhost (label `slurm`): job templates and campaigns under munged + slurmctld + slurmd.
+include(${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm.cmake)

@@ -1,0 +1,13 @@
+# Tests on a real Slurm (label `slurm`, in the default suite): tests/slurm/localhost_slurm.sh starts munged,
+# slurmctld and slurmd from Debian's slurm-wlm as a one-node 2-CPU cluster in the test's directory and tears it
+# down after. If Slurm cannot start the test fails with the daemons' log lines (no silent skip); on a box where
+# it cannot run, `ctest -LE slurm` leaves these out (docs/campaigns.md). One cluster at a time (RESOURCE_LOCK).
+set(SID_SLURM_HARNESS ${CMAKE_CURRENT_LIST_DIR}/localhost_slurm.sh)
+set(SID_SLURM_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+add_test(NAME slurm.srun
+         COMMAND ${SID_SLURM_HARNESS} ${CMAKE_CURRENT_BINARY_DIR}/slurm_srun
+                 /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/srun_ranks.py $<TARGET_FILE:sid>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/bed_526.data ${CMAKE_CURRENT_BINARY_DIR}/slurm_srun/test)
+set_tests_properties(slurm.srun PROPERTIES LABELS "slurm;mpi" PROCESSORS 2 TIMEOUT 180
+                     RESOURCE_LOCK localhost_slurm ENVIRONMENT "${SID_SLURM_ENV}")
