@@ -1,7 +1,9 @@
 #!/bin/bash
 # A sid run that survives the time limit: Slurm sends SIGUSR1 five minutes before the end, every rank stops at
 # the same step, writes a checkpoint and exits with 75; the job then requeues itself and resumes.
-#   sbatch --export=CONFIG=jobs/demo/chain_wave.toml,RUN=runs/chain jobs/slurm/run_resumable.sbatch
+#   sbatch --export=ALL,CONFIG=jobs/demo/chain_wave.toml,RUN=runs/chain jobs/slurm/run_resumable.sbatch
+# (--export=ALL keeps PATH and the rest of the environment; without ALL only the listed variables reach the job.)
+# Tested on a localhost Slurm by CTest slurm.templates (tests/slurm/job_templates.py).
 #SBATCH --job-name=sid-run
 #SBATCH --ntasks=16
 #SBATCH --time=04:00:00

@@ -11,3 +11,12 @@ add_test(NAME slurm.srun
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/bed_526.data ${CMAKE_CURRENT_BINARY_DIR}/slurm_srun/test)
 set_tests_properties(slurm.srun PROPERTIES LABELS "slurm;mpi" PROCESSORS 2 TIMEOUT 180
                      RESOURCE_LOCK localhost_slurm ENVIRONMENT "${SID_SLURM_ENV}")
+
+# The plain templates jobs/slurm/*.sbatch: a tiny channel prepared, an impact run preempted (SIGUSR1 as at the
+# time limit), requeued on exit 75, resumed bit for bit against the straight run.
+add_test(NAME slurm.templates
+         COMMAND ${SID_SLURM_HARNESS} ${CMAKE_CURRENT_BINARY_DIR}/slurm_templates
+                 /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/job_templates.py $<TARGET_FILE:sid> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm_templates/test)
+set_tests_properties(slurm.templates PROPERTIES LABELS "slurm;mpi" PROCESSORS 2 TIMEOUT 400
+                     RESOURCE_LOCK localhost_slurm ENVIRONMENT "${SID_SLURM_ENV}")
