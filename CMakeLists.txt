@@ -85,6 +85,15 @@ add_library(sid_decomposition STATIC
 target_include_directories(sid_decomposition PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${METIS_INCLUDE})
 target_link_libraries(sid_decomposition PUBLIC sid_engine PRIVATE ${METIS_LIB})
 
+# Campaigns (src/campaign): sweep expansion, bed sharing, costs, the task state machine. Standard library only.
+add_library(sid_campaign STATIC
+  src/campaign/sweep.cpp
+  src/campaign/campaign_plan.cpp
+  src/campaign/campaign_cost.cpp
+  src/campaign/task_state.cpp
+)
+target_include_directories(sid_campaign PUBLIC ${CMAKE_SOURCE_DIR}/src)
+
 # File formats and configuration.
 add_library(sid_io STATIC
   io/config.cpp
@@ -95,8 +104,9 @@ add_library(sid_io STATIC
   io/liggghts_export.cpp
   io/liggghts_impact_deck.cpp
   io/post_dump.cpp
+  io/campaign_file.cpp
 )
-target_link_libraries(sid_io PUBLIC sid_engine sid_channel sid_sensors tomlplusplus::tomlplusplus
+target_link_libraries(sid_io PUBLIC sid_engine sid_channel sid_sensors sid_campaign tomlplusplus::tomlplusplus
                               nlohmann_json::nlohmann_json)
 
 # The paper's closed-form relations (src/theory): standard library only, no MPI.
@@ -149,10 +159,12 @@ target_link_libraries(sid_driver PUBLIC sid_parallel sid_io sid_channel sid_sens
                                         MPI::MPI_CXX)
 
 add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp
-               src/app/prepare_command.cpp src/app/measure_command.cpp)
+               src/app/prepare_command.cpp src/app/measure_command.cpp src/app/campaign_command.cpp
+               src/app/campaign_layout.cpp src/app/campaign_setup.cpp src/app/campaign_task.cpp
+               src/app/campaign_local.cpp src/app/campaign_slurm.cpp src/app/campaign_collect.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(sid PRIVATE sid_driver sid_parallel sid_io sid_channel sid_sensors sid_engine sid_theory
-                              MPI::MPI_CXX)
+                              sid_campaign MPI::MPI_CXX)
 
 # Voronoi packing (docs/voronoi.md): Voro++ radical cells in their own library, so the engine never needs
 # voro++; the slab-parallel driver (MPI) beside it; `sid packing` in the executable.

@@ -30,6 +30,7 @@ tmp=$(mktemp)
 trap 'rm -f "$tmp"' EXIT
 check src/core core
 check src/theory theory
+check src/campaign campaign
 check src/analysis core analysis
 check src/physics core physics neighbor
 check src/neighbor core physics neighbor
@@ -38,7 +39,7 @@ check src/engine core physics neighbor theory engine decomposition/domain_exchan
 check src/sensors core physics neighbor engine analysis theory sensors decomposition/communicator.h
 check src/channel core physics neighbor engine analysis theory sensors channel decomposition/communicator.h
 check decomposition core physics neighbor engine analysis decomposition
-check io core physics neighbor engine analysis theory sensors channel decomposition io
+check io core physics neighbor engine analysis theory sensors channel decomposition campaign io
 [ -s "$tmp" ] && status=1
 
 # MPI only in the seams: decomposition/, io/ and the app front end.

@@ -3,7 +3,9 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
+#include "app/campaign_command.h"
 #include "app/measure_command.h"
 #include "app/packing_command.h"
 #include "app/predict_command.h"
@@ -12,6 +14,8 @@
 #include "io/config_schema.h"
 
 int main(int argc, char** argv) {
+  // The campaign manager starts MPI jobs and is none itself (app/campaign_command.h).
+  if (argc > 1 && std::string(argv[1]) == "campaign") return sid::campaign_main(argc - 1, argv + 1);
   MPI_Init(&argc, &argv);
   CLI::App app{"sid: MPI-parallel soft-sphere DEM for granular solitary waves and surface dilation"};
   app.require_subcommand(1);
@@ -58,6 +62,10 @@ int main(int argc, char** argv) {
 
   sid::MeasureOptions mo;
   CLI::App* measure = sid::add_measure_subcommand(app, mo);
+
+  // Listed for --help; `sid campaign ...` is dispatched before MPI_Init above.
+  app.add_subcommand("campaign", "sweeps of impact runs: plan, submit (--local or Slurm), status, collect")
+      ->allow_extras();
 
   int rc = 0;
   try {

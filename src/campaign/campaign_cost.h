@@ -1,0 +1,25 @@
+#pragma once
+// What a campaign costs before it runs: grains of a bed from its size and packing, steps of a run, particle-
+// steps, core-hours at a measured rate, and disk. Pure; the inputs come from the configs and measured runs.
+#include <cstdint>
+
+namespace sid {
+
+// Grains in a channel of L x W x H radii at packing fraction phi (monodisperse: phi L W H / (4 pi / 3)).
+double grains_in_channel(double length_R, double width_R, double height_R, double phi);
+
+// Steps of an impact run: [run] steps when given, else its simulated-time limit over dt; the default limit is
+// [impact] max_time's, 3 L / v0 + 10 sqrt(2 H / g) (an upper bound: the run usually ends when the grains
+// land).
+double impact_steps(std::uint64_t steps, double max_time, double dt, double length_m, double height_m,
+                    double v0, double g);
+
+// Core-hours of `particle_steps` at `rate` particle-steps per second per core.
+double core_hours(double particle_steps, double rate_per_core);
+
+// Bytes a run leaves on disk: its kept checkpoints (the final one among them) (~330 B per grain,
+// docs/checkpoints.md), final.dump (~360 B per grain: 15 full-precision columns) and the trajectory frames if
+// any.
+double run_disk_bytes(double grains, int checkpoint_keep, double dump_frames);
+
+}  // namespace sid

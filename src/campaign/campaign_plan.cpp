@@ -1,0 +1,65 @@
+#include "campaign/campaign_plan.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace sid {
+
+namespace {
+
+std::string numbered(const char* prefix, std::size_t k, std::size_t count) {
+  const int width = count > 1000 ? 4 : (prefix[0] == 'b' ? 2 : 3);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%s%0*zu", prefix, width, k);
+  return buf;
+}
+
+// The index of the bed with these assignments and parent, adding it if new.
+int bed_index(std::vector<BedPlan>& beds, RunPoint a, int parent) {
+  std::sort(a.begin(), a.end(), [](const Assignment& x, const Assignment& y) { return x.key < y.key; });
+  for (std::size_t k = 0; k < beds.size(); ++k)
+    if (beds[k].parent == parent && beds[k].assignments == a) return static_cast<int>(k);
+  beds.push_back({"", std::move(a), parent});
+  return static_cast<int>(beds.size()) - 1;
+}
+
+}  // namespace
+
+RunPoint bed_assignments(const RunPoint& p) {
+  RunPoint out;
+  for (const Assignment& a : p)
+    if (key_role(a.key) != KeyRole::kRun) out.push_back(a);
+  return out;
+}
+
+RunPoint run_assignments(const RunPoint& p) {
+  RunPoint out;  // everything but [prepare]: a new radius is also the run's (the piston strip is 2 R wide)
+  for (const Assignment& a : p)
+    if (a.key.rfind("prepare.", 0) != 0) out.push_back(a);
+  return out;
+}
+
+CampaignPlan plan_campaign(const std::vector<RunPoint>& points, Preparation prep) {
+  CampaignPlan plan;
+  // The base bed comes first whenever a run uses it or a bed is re-settled from it.
+  bool base_needed = false;
+  for (const RunPoint& p : points) {
+    const RunPoint b = bed_assignments(p);
+    const bool pours = std::any_of(b.begin(), b.end(),
+                                   [](const Assignment& a) { return key_role(a.key) == KeyRole::kPour; });
+    base_needed |= b.empty() || (!pours && prep == Preparation::kResettle);
+  }
+  if (base_needed) plan.beds.push_back({"", {}, -1});
+  for (std::size_t r = 0; r < points.size(); ++r) {
+    const RunPoint b = bed_assignments(points[r]);
+    const bool pours = std::any_of(b.begin(), b.end(),
+                                   [](const Assignment& a) { return key_role(a.key) == KeyRole::kPour; });
+    int bed = 0;
+    if (!b.empty()) bed = bed_index(plan.beds, b, pours || prep == Preparation::kRepour ? -1 : 0);
+    plan.runs.push_back({numbered("run", r, points.size()), points[r], bed});
+  }
+  for (std::size_t k = 0; k < plan.beds.size(); ++k) plan.beds[k].id = numbered("bed", k, plan.beds.size());
+  return plan;
+}
+
+}  // namespace sid
