@@ -20,3 +20,20 @@ add_test(NAME slurm.templates
                  ${CMAKE_CURRENT_BINARY_DIR}/slurm_templates/test)
 set_tests_properties(slurm.templates PROPERTIES LABELS "slurm;mpi" PROCESSORS 2 TIMEOUT 400
                      RESOURCE_LOCK localhost_slurm ENVIRONMENT "${SID_SLURM_ENV}")
+
+# `sid campaign` on that Slurm: a 3-run campaign of tiny channels, one run preempted mid-run (SIGUSR1, exit 75,
+# requeue), all done, the preempted one bit for bit as a straight run, collect with three rows.
+add_test(NAME slurm.campaign
+         COMMAND ${SID_SLURM_HARNESS} ${CMAKE_CURRENT_BINARY_DIR}/slurm_campaign
+                 /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/campaign_run.py slurm $<TARGET_FILE:sid>
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm_campaign/test)
+set_tests_properties(slurm.campaign PROPERTIES LABELS "slurm;mpi" PROCESSORS 2 TIMEOUT 400
+                     RESOURCE_LOCK localhost_slurm ENVIRONMENT "${SID_SLURM_ENV}")
+
+# The same state machine without Slurm (`submit --local -j 2`, stopped by SIGTERM and submitted again): it runs
+# wherever sid builds, also where Slurm cannot start.
+add_test(NAME campaign.local
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/campaign_run.py local $<TARGET_FILE:sid>
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_local)
+set_tests_properties(campaign.local PROPERTIES LABELS "faults" PROCESSORS 2 TIMEOUT 400
+                     ENVIRONMENT "${SID_SLURM_ENV}")
