@@ -69,9 +69,9 @@ std::string array_script(const nlohmann::json& plan, const fs::path& dir, const 
   return o.str();
 }
 
-// sbatch with dependencies on `after` (job ids); returns the job id, or throws with sbatch's words.
+// sbatch, held, with dependencies on `after` (job ids); returns the job id, or throws with sbatch's words.
 std::string sbatch(const fs::path& script, const std::vector<std::string>& after, bool dry) {
-  std::string cmd = "sbatch --parsable";
+  std::string cmd = "sbatch --parsable --hold";
   if (!after.empty()) {
     cmd += " --dependency=afterany";
     for (const std::string& j : after) cmd += ":" + j;
@@ -158,7 +158,15 @@ int submit_slurm(const fs::path& dir, bool dry) {
                                     << shell_quote(plan["sid"].get<std::string>()) << " campaign collect "
                                     << shell_quote(fs::absolute(dir).string()) << "\n";
   jobs["collect"] = sbatch(sub / "collect.sh", all, dry);
-  if (!dry) write_json_atomic((sub / "jobs.json").string(), jobs);
+  if (!dry) {
+    write_json_atomic((sub / "jobs.json").string(), jobs);
+    // Held until now, so that no task can start (and record itself) before its "queued" record is written.
+    std::string release = "scontrol release ";
+    for (const auto& [stage, job] : jobs.items())
+      release.append(release.back() == ' ' ? "" : ",").append(job.get<std::string>());
+    if (const auto [out, rc] = capture(release); rc != 0)
+      throw std::runtime_error("scontrol release failed (" + std::to_string(rc) + "): " + out);
+  }
   std::cout << "sid campaign: jobs " << jobs.dump() << "\n";
   return 0;
 }

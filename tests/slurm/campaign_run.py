@@ -1,15 +1,17 @@
 #!/usr/bin/python3
 """`sid campaign` end to end on a 3-run campaign of tiny channels (32 R x 8 R x 16 R, ~570 grains; impact runs
 of 0.05 s): v0 = 4 and 8 on the poured bed, v0 = 6 with friction 0.5 on that bed re-settled (2 beds, 3 runs).
-One run is preempted mid-run; the checks:
-  - every bed and run ends done, the preempted run resumed from its checkpoint (2 attempts) and ends bit for
+Two runs are stopped mid-run; the checks:
+  - every bed and run ends done; each stopped run resumed from its checkpoint (2 attempts) and ends bit for
     bit as the same run made straight through by `sid run` (final.dump and the in-situ results);
-  - `collect` has three rows, with the swept values; a second `submit` finds nothing to do;
+  - `collect` has three rows, with the swept values; a submit after the end has nothing to do;
   - (local) a campaign whose run fails shows `failed` with sid's reason in `status`; a bad swept key is a
     config error (exit 2) naming the campaign file's line.
-mode slurm (inside tests/slurm/localhost_slurm.sh): sbatch arrays, the run preempted with `scancel
---signal=USR1` (as Slurm does before the time limit), exit 75, requeued by its job, resumed.
-mode local: `submit --local -j 2`, SIGTERM to submit (every running task checkpoints, exit 75), then submit again.
+mode slurm (inside tests/slurm/localhost_slurm.sh): sbatch arrays; a second submit while the first is queued adds
+nothing; run001 is preempted with `scancel --signal=USR1` (as Slurm does before the time limit): exit 75, its
+job requeues itself (status: requeued), resumes; run000 is cancelled (scancel): cut, and the next submit
+resubmits only it.
+mode local: `submit --local -j 2`, SIGTERM to submit (both running runs checkpoint, exit 75), then submit again.
 usage: campaign_run.py slurm|local SID WORKDIR"""
 import csv
 import json
@@ -33,7 +35,8 @@ os.makedirs(WORK)
 os.chdir(WORK)
 check = Checks()
 sid = sid_runner(SID)
-CUT = "run001"  # the preempted run (v0 = 8)
+CUT = "run001"  # preempted (v0 = 8): Slurm's time-limit signal, or SIGTERM to submit --local
+CANCELLED = "run000"  # cancelled (v0 = 4): scancel, or the same SIGTERM to submit --local
 
 open("bed.toml", "w").write('[domain]\ngravity = 9.81\n[[species]]\nname = "base"\n[prepare]\npreset = "medium"\n'
                             'size_in_radii = [32, 8, 16]\n[run]\nprogress_seconds = 30\n')
@@ -69,40 +72,60 @@ plan = campaign("plan", "tiny.toml").stdout
 print(plan)
 check("plan: 2 beds (one re-settled), 3 runs", "2 beds, 3 runs" in plan and "resettle bed00" in plan)
 
-if MODE == "slurm":
-    out = campaign("submit", "tiny.toml").stdout
-    print(out)
-    ok = wait_running(CUT)
-    check(f"{CUT} runs under Slurm", ok, f"(record {record(CUT)})")
-    job = record(CUT).get("slurm_job", "")
-    if ok:
-        sh("scancel", "--signal=USR1", job)  # to the job's steps, as --signal=USR1@300 does at the time limit
-        end = time.time() + 60  # sid checkpoints, exits 75, the task requeues itself: Slurm holds it 120 s
-        while time.time() < end and not re.search(rf"^{CUT}\s+requeued", campaign("status", "tiny",
-                                                                                 check_rc=False).stdout, re.M):
-            time.sleep(0.5)
-        check(f"status shows {CUT} requeued", time.time() < end)
-    end = time.time() + 300
-    while time.time() < end:  # until the queue is empty, starting requeued jobs without their 120 s wait
+def drain_queue(timeout=300):
+    """Until the Slurm queue is empty, starting requeued jobs without their 120 s hold."""
+    end = time.time() + timeout
+    while time.time() < end:
         q = [line.split() for line in sh("squeue", "-h", "-r", "-o", "%i %T %r").splitlines()]
         if not q:
-            break
+            return True
         for jid, state, reason in q:
             release_requeued(jid, {"JobState": state, "Reason": reason})
         time.sleep(0.5)
-    check("the Slurm queue drains", time.time() < end)
+    return False
+
+
+def status_shows(task, state, timeout=60):
+    end = time.time() + timeout
+    while time.time() < end:
+        if re.search(rf"^{task}\s+{state}", campaign("status", "tiny", check_rc=False).stdout, re.M):
+            return True
+        time.sleep(0.5)
+    return False
+
+
+if MODE == "slurm":
+    print(campaign("submit", "tiny.toml").stdout)
+    out = campaign("submit", "tiny.toml").stdout
+    check("a second submit while the first is queued submits no task again",
+          "5 task(s) done or in flight; submitting 0 pour, 0 resettle, 0 impact" in out, out.strip()[:160])
+    ok = wait_running(CUT) and wait_running(CANCELLED)
+    check(f"{CUT} and {CANCELLED} run under Slurm", ok, f"(records {record(CUT)}, {record(CANCELLED)})")
+    if ok:
+        sh("scancel", "--signal=USR1", record(CUT)["slurm_job"])  # to the job's steps, as at the time limit
+        check(f"{CUT} checkpoints, exits 75 and its job requeues it: status shows it requeued",
+              status_shows(CUT, "requeued"))
+        sh("scancel", record(CANCELLED)["slurm_job"])  # a user's cancel: SIGTERM to the job, then SIGKILL
+    check("the Slurm queue drains", drain_queue())
+    check(f"the cancelled {CANCELLED} is cut (its checkpoint written on the cancel's SIGTERM)",
+          status_shows(CANCELLED, "cut", 5))
+    out = campaign("submit", "tiny.toml").stdout
+    print(out)
+    check(f"submit again resubmits only {CANCELLED}", "submitting 0 pour, 0 resettle, 1 impact" in out)
+    check("the Slurm queue drains again", drain_queue())
 else:
     p = subprocess.Popen([SID, "campaign", "submit", "tiny.toml", "--local", "-j", "2"], env=ENV,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    ok = wait_running(CUT)
-    check(f"{CUT} runs under submit --local", ok, f"(record {record(CUT)})")
+    ok = wait_running(CUT) and wait_running(CANCELLED)
+    check(f"{CUT} and {CANCELLED} run under submit --local", ok, f"(records {record(CUT)}, {record(CANCELLED)})")
     p.send_signal(signal.SIGTERM)
     first = p.communicate(timeout=120)[0]
     print(first)
     check("submit stopped by SIGTERM exits 75", p.returncode == 75, f"(rc {p.returncode})")
     st = campaign("status", "tiny").stdout
     print(st)
-    check(f"status shows {CUT} cut", re.search(rf"^{CUT}\s+cut", st, re.M) is not None)
+    check(f"status shows {CUT} and {CANCELLED} cut",
+          all(re.search(rf"^{t}\s+cut", st, re.M) for t in (CUT, CANCELLED)))
     again = campaign("submit", "tiny.toml", "--local", "-j", "2", check_rc=False)
     print(again.stdout, again.stderr)
     check("the second submit finishes the campaign (exit 0)", again.returncode == 0, f"(rc {again.returncode})")
@@ -110,20 +133,20 @@ else:
 st = campaign("status", "tiny", check_rc=False)
 print(st.stdout)
 check("status: 5 done (2 beds, 3 runs)", st.returncode == 0 and "total: 5 done" in st.stdout)
-log = open(f"tiny/runs/{CUT}/log.txt").read()
-stop = re.search(r"stop signal received: checkpoint at step (\d+)", log)
-check(f"{CUT} was stopped mid-run with a checkpoint and resumed from it",
-      stop is not None and "resumed from" in log and record(CUT).get("attempts") == 2,
-      f"(step {stop.group(1) if stop else None}, attempts {record(CUT).get('attempts')})")
-
-# The same run straight through, from the campaign's own config of that run (on the campaign's bed).
-sid("run", f"tiny/runs/{CUT}/config.toml", "-o", "straight", "-q")
-a, b = read_dump("straight/final.dump"), read_dump(f"tiny/runs/{CUT}/out/final.dump")
-check("preempted + resumed = straight run, bit for bit", a.shape == b.shape and (a == b).all(),
-      f"({a.shape[0]} grains)")
-s0, s1 = json.load(open("straight/summary.json")), json.load(open(f"tiny/runs/{CUT}/out/summary.json"))
-for key in ("steps", "impact", "sensors", "dilation"):
-    check(f"  and its summary's {key} is the straight run's", s0.get(key) == s1.get(key))
+for task in (CUT, CANCELLED):
+    log = open(f"tiny/runs/{task}/log.txt").read()
+    stop = re.search(r"stop signal received: checkpoint at step (\d+)", log)
+    check(f"{task} was stopped mid-run with a checkpoint and resumed from it",
+          stop is not None and "resumed from" in log and record(task).get("attempts") == 2,
+          f"(step {stop.group(1) if stop else None}, attempts {record(task).get('attempts')})")
+    # The same run straight through, from the campaign's own config of that run (on the campaign's bed).
+    sid("run", f"tiny/runs/{task}/config.toml", "-o", f"straight_{task}", "-q")
+    a, b = read_dump(f"straight_{task}/final.dump"), read_dump(f"tiny/runs/{task}/out/final.dump")
+    check(f"{task}: stopped + resumed = straight run, bit for bit", a.shape == b.shape and (a == b).all(),
+          f"({a.shape[0]} grains)")
+    s0, s1 = json.load(open(f"straight_{task}/summary.json")), json.load(open(f"tiny/runs/{task}/out/summary.json"))
+    for key in ("steps", "impact", "sensors", "dilation"):
+        check(f"  and its summary's {key} is the straight run's", s0.get(key) == s1.get(key))
 
 if MODE == "slurm":
     check("the collect job ran", os.path.exists("tiny/results.csv"))
