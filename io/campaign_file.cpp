@@ -236,6 +236,7 @@ ConfigFigures config_figures(const std::string& toml_text) {
   f.steps = t["run"]["steps"].value_or<std::uint64_t>(0);
   f.dump_every = t["run"]["dump_every"].value_or<std::uint64_t>(0);
   f.checkpoint_keep = t["run"]["checkpoint_keep"].value_or(f.checkpoint_keep);
+  f.checkpoint_every = t["run"]["checkpoint_every"].value_or<std::uint64_t>(0);
   f.v0 = t["impact"]["v0"].value_or(f.v0);
   f.max_time = t["impact"]["max_time"].value_or(0.0);
   return f;

@@ -44,7 +44,7 @@ struct ConfigFigures {
   double size_R[3] = {1600, 16, 160};
   std::string preset = "medium";
   double radius = 1.25e-3, g = 1.625, dt = 1e-6, v0 = 10, max_time = 0;
-  std::uint64_t steps = 0, dump_every = 0;
+  std::uint64_t steps = 0, dump_every = 0, checkpoint_every = 0;
   int checkpoint_keep = 2;
 };
 ConfigFigures config_figures(const std::string& toml_text);

@@ -155,7 +155,7 @@ void print_plan(const nlohmann::json& plan, const fs::path& dir, double rate, st
     const double n = bed_grains(dir, id, f, m);
     beds[id] = {n, f};
     char line[160];
-    std::snprintf(line, sizeof line, "  %-6s %-9s %8.0f grains%s  ", id.c_str(),
+    std::snprintf(line, sizeof line, "  %-6s %-14s %8.0f grains%-7s  ", id.c_str(),
                   b["parent"].is_null() ? "pour" : ("resettle " + b["parent"].get<std::string>()).c_str(), n,
                   m ? "" : " (est.)");
     os << line << values_text(b["assignments"]) << "\n";
@@ -170,7 +170,8 @@ void print_plan(const nlohmann::json& plan, const fs::path& dir, double rate, st
     const double steps =
         impact_steps(f.steps, f.max_time, f.dt, bf.size_R[0] * R, bf.size_R[2] * R, f.v0, f.g);
     const double ps = grains * steps;
-    const double disk = run_disk_bytes(grains, f.checkpoint_keep, f.dump_every ? steps / f.dump_every : 0);
+    const int checkpoints = f.checkpoint_every ? f.checkpoint_keep : 1;  // else only the final one
+    const double disk = run_disk_bytes(grains, checkpoints, f.dump_every ? steps / f.dump_every : 0);
     total_ps += ps;
     total_disk += disk;
     char line[200];

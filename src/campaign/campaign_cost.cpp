@@ -20,9 +20,9 @@ double core_hours(double particle_steps, double rate_per_core) {
   return particle_steps / rate_per_core / 3600.0;
 }
 
-double run_disk_bytes(double grains, int checkpoint_keep, double dump_frames) {
-  constexpr double kCheckpointPerGrain = 330.0, kDumpPerGrain = 360.0;
-  return grains * (kCheckpointPerGrain * checkpoint_keep + kDumpPerGrain * (1.0 + dump_frames));
+double run_disk_bytes(double grains, int checkpoints, double dump_frames) {
+  constexpr double kCheckpointPerGrain = 480.0, kDumpPerGrain = 240.0;
+  return grains * (kCheckpointPerGrain * checkpoints + kDumpPerGrain * (1.0 + dump_frames));
 }
 
 }  // namespace sid

@@ -17,9 +17,9 @@ double impact_steps(std::uint64_t steps, double max_time, double dt, double leng
 // Core-hours of `particle_steps` at `rate` particle-steps per second per core.
 double core_hours(double particle_steps, double rate_per_core);
 
-// Bytes a run leaves on disk: its kept checkpoints (the final one among them) (~330 B per grain,
-// docs/checkpoints.md), final.dump (~360 B per grain: 15 full-precision columns) and the trajectory frames if
-// any.
-double run_disk_bytes(double grains, int checkpoint_keep, double dump_frames);
+// Bytes a run leaves on disk: its checkpoints (the final one; with [run] checkpoint_every the newest
+// checkpoint_keep) at ~480 B per grain with its contact histories, final.dump at ~240 B per grain, and the
+// trajectory frames (measured on the example campaign's 1 421-grain bed after an impact).
+double run_disk_bytes(double grains, int checkpoints, double dump_frames);
 
 }  // namespace sid

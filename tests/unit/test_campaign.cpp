@@ -167,7 +167,8 @@ TEST(CampaignCost, GrainsStepsCoreHoursDisk) {
   EXPECT_NEAR(impact_steps(0, 0, 1e-6, 2, 0.2, 10, 1.625),
               std::ceil((0.6 + 10 * std::sqrt(0.4 / 1.625)) / 1e-6), 1);
   EXPECT_DOUBLE_EQ(core_hours(3.6e10, 1e7), 1.0);
-  EXPECT_DOUBLE_EQ(run_disk_bytes(1000, 2, 0), 1000 * (2 * 330.0 + 360.0));
+  EXPECT_DOUBLE_EQ(run_disk_bytes(1000, 2, 0), 1000 * (2 * 480.0 + 240.0));
+  EXPECT_DOUBLE_EQ(run_disk_bytes(1000, 1, 9), 1000 * (480.0 + 10 * 240.0));
 }
 
 namespace {
