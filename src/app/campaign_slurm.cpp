@@ -79,7 +79,7 @@ std::string sbatch(const fs::path& script, const std::vector<std::string>& after
   cmd.append(" ").append(shell_quote(script.string()));
   if (dry) {
     std::cout << "  " << cmd << "\n";
-    return "<" + script.stem().string() + " job>";
+    return std::string("<").append(script.stem().string()).append(" job>");
   }
   const auto [out, rc] = capture(cmd);
   if (rc != 0) throw std::runtime_error("sbatch failed (" + std::to_string(rc) + "): " + out);
