@@ -91,6 +91,8 @@ add_library(sid_io STATIC
   io/config_schema.cpp
   io/liggghts_data.cpp
   io/liggghts_dump.cpp
+  io/append_files.cpp
+  io/config_diff.cpp
   io/summary.cpp
   io/liggghts_export.cpp
   io/liggghts_impact_deck.cpp
@@ -138,6 +140,7 @@ add_library(sid_driver STATIC
   src/app/start_state.cpp
   src/app/initial_conditions.cpp
   src/app/run_outputs.cpp
+  src/app/run_directory.cpp
   src/app/post_dumps.cpp
   src/app/impact_dilation.cpp
   src/app/impact_assessment.cpp

@@ -16,7 +16,8 @@ namespace sid {
 namespace {
 
 // 2: pair keys are ids alone (1 also stored a periodic image code, which is ignored), mover touch flags.
-constexpr int kFormatVersion = 2;
+// 3: the metadata attributes again as a checksummed dataset (`metadata`), compared on read.
+constexpr int kFormatVersion = 3;
 constexpr int kOldestReadable = 1;
 constexpr const char* kFormat = "sid-checkpoint";
 
@@ -194,6 +195,33 @@ struct Silence {  // HDF5 prints its error stack by default; our messages say wh
   ~Silence() { H5Eset_auto2(H5E_DEFAULT, f, data); }
 };
 
+// The attributes a resume trusts (counts, box, step, time, counters, configuration, RNG) as one text, hex
+// floats for exactness. Stored again as a Fletcher32 dataset: an attribute edited by hand, or flipped on
+// disk, no longer matches it.
+struct MetaScalars {
+  std::uint64_t particles = 0, pairs = 0, movers = 0, extra_bytes = 0;
+  const RestartState* st = nullptr;
+  const std::string* config = nullptr;
+  const std::string* rng = nullptr;
+};
+
+std::string metadata_record(const MetaScalars& m) {
+  const RestartState& st = *m.st;
+  char buf[512];
+  std::snprintf(
+      buf, sizeof buf,
+      "particles %llu\npairs %llu\nmover_contacts %llu\nextra_bytes %llu\nwalls %d\nbox_lo %a %a %a\n"
+      "box_hi %a %a %a\nstep %llu\ntime %a\nrebuilds %llu\nlost %llu\nmovers_removed %llu\n"
+      "stale_springs %llu\n",
+      static_cast<unsigned long long>(m.particles), static_cast<unsigned long long>(m.pairs),
+      static_cast<unsigned long long>(m.movers), static_cast<unsigned long long>(m.extra_bytes), st.n_walls,
+      st.box_lo.x(), st.box_lo.y(), st.box_lo.z(), st.box_hi.x(), st.box_hi.y(), st.box_hi.z(),
+      static_cast<unsigned long long>(st.step), st.time, static_cast<unsigned long long>(st.rebuilds),
+      static_cast<unsigned long long>(st.lost), static_cast<unsigned long long>(st.movers_removed),
+      static_cast<unsigned long long>(st.stale_springs));
+  return std::string(buf) + "rng_state " + *m.rng + "\nconfig\n" + *m.config;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const RestartState& st, const CheckpointMeta& meta,
@@ -281,6 +309,15 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     MPI_Bcast(extra.data(), static_cast<int>(n_extra), MPI_CHAR, 0, comm);
     attr(f, "extra_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(n_extra));
     write_block(f, "extra", H5T_NATIVE_CHAR, extra.data(), rank == 0 ? n_extra : 0, 1, 0, n_extra);
+    {
+      std::uint64_t np = st.pairs.size(), nm = st.movers.size();
+      MPI_Allreduce(MPI_IN_PLACE, &np, 1, MPI_UINT64_T, MPI_SUM, comm);
+      MPI_Allreduce(MPI_IN_PLACE, &nm, 1, MPI_UINT64_T, MPI_SUM, comm);
+      const std::string rec = metadata_record(
+          {static_cast<std::uint64_t>(total), np, nm, n_extra, &st, &meta.config_text, &meta.rng_state});
+      attr(f, "metadata_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(rec.size()));
+      write_block(f, "metadata", H5T_NATIVE_CHAR, rec.data(), rank == 0 ? rec.size() : 0, 1, 0, rec.size());
+    }
     // Everything above is on disk before `complete` exists: a file without it was cut short.
     need(H5Fflush(f, H5F_SCOPE_GLOBAL), "flushing " + tmp);
     attr(f, "complete", H5T_NATIVE_INT, 1);
@@ -375,6 +412,23 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
       const auto h = unflat_h(read_all<double>(p, "history", H5T_NATIVE_DOUBLE, nm, 6, path));
       for (std::size_t k = 0; k < nm; ++k)
         st.movers.push_back(PairRecord{{lo[k], hi[k]}, h[k], touched[k] != 0});
+    }
+    if (version >= 3) {
+      const std::string config = read_string_attr(f, "config", path),
+                        rng = read_string_attr(f, "rng_state", path);
+      const auto nb = read_attr<std::uint64_t>(f, "metadata_bytes", H5T_NATIVE_UINT64, path);
+      const auto bytes = read_all<char>(f, "metadata", H5T_NATIVE_CHAR, nb, 1, path);
+      const MetaScalars m{n,
+                          read_attr<std::uint64_t>(f, "pairs", H5T_NATIVE_UINT64, path),
+                          read_attr<std::uint64_t>(f, "mover_contacts", H5T_NATIVE_UINT64, path),
+                          read_attr<std::uint64_t>(f, "extra_bytes", H5T_NATIVE_UINT64, path),
+                          &st,
+                          &config,
+                          &rng};
+      if (metadata_record(m) != std::string(bytes.begin(), bytes.end()))
+        throw CheckpointError(path +
+                              ": refused: its attributes (step, time, counters, configuration) differ "
+                              "from their checksummed copy: the file was edited or damaged");
     }
     if (meta) {
       meta->config_text = read_string_attr(f, "config", path);

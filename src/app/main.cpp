@@ -27,6 +27,12 @@ int main(int argc, char** argv) {
                   "total number of steps (overrides [run] steps; extends a resumed run)");
   run->add_option("-o,--output", ro.output_dir, "run directory (default: ./<config name>)");
   run->add_flag("-q,--quiet", ro.quiet, "no progress lines");
+  run->add_flag("--overwrite", ro.overwrite,
+                "replace an earlier run's files in the run directory (else a run there is refused)")
+      ->excludes("--resume");
+  run->add_flag("--accept-changes", ro.accept_changes,
+                "with --resume: apply the changes made to RUN/config.toml since its checkpoint (recorded in "
+                "summary.json); without it they are refused");
 
   CLI::App* schema =
       app.add_subcommand("schema", "print every configuration key with unit, default and meaning");

@@ -11,12 +11,14 @@
 #include "app/impact_dilation.h"
 #include "app/initial_conditions.h"
 #include "app/post_dumps.h"
+#include "app/run_directory.h"
 #include "app/run_outputs.h"
 #include "app/start_state.h"
 #include "channel/impact_stage.h"
 #include "engine/runner.h"
 #include "engine/stop_signal.h"
 #include "engine/timed_stage.h"
+#include "io/config_diff.h"
 #include "io/liggghts_export.h"
 #include "io/sensors_file.h"
 
@@ -55,6 +57,38 @@ std::unique_ptr<Stage> run_stage(const RunConfig& cfg, const Simulation& sim, Co
   return impact;
 }
 
+// Keys a resume may change without --accept-changes: how long and how often to save, not what is simulated.
+bool free_on_resume(const std::string& key) {
+  return key == "run.steps" || key == "run.progress_seconds" || key == "run.checkpoint_every" ||
+         key == "run.checkpoint_keep";
+}
+
+// A resume runs the checkpoint's physics: RUN/config.toml edited since is refused (or, when accepted, the
+// changes are returned for the summary). The checkpoint keeps its own copy of the configuration.
+nlohmann::json check_resume_config(const std::string& config_path, const StartState& start, bool accept) {
+  std::ifstream in(config_path);
+  const std::string now((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<ConfigChange> changes;
+  try {
+    changes = diff_config_text(start.meta.config_text, now);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(start.checkpoint + ": " + e.what());
+  }
+  nlohmann::json record = nlohmann::json::array();
+  std::string list;
+  for (const auto& c : changes) {
+    if (free_on_resume(c.key)) continue;
+    record.push_back({{"key", c.key}, {"checkpoint", c.before}, {"config", c.after}});
+    list += "\n  " + c.key + ": " + c.before + " (checkpoint) -> " + c.after + " (config.toml)";
+  }
+  if (!list.empty() && !accept)
+    throw ConfigError(config_path + " differs from the configuration its checkpoint " + start.checkpoint +
+                      " ran with:" + list +
+                      "\nrestore config.toml, or apply the changes with --resume ... --accept-changes "
+                      "(recorded in summary.json), or start a new run");
+  return record;
+}
+
 }  // namespace
 
 int run_command(const RunOptions& opt, MPI_Comm comm) {
@@ -70,9 +104,14 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     const fs::path out = resuming                 ? fs::path(opt.resume)
                          : opt.output_dir.empty() ? fs::path(fs::path(opt.config).stem().string())
                                                   : fs::path(opt.output_dir);
+    if (!resuming && opt.export_liggghts.empty()) refuse_earlier_run(out, opt.overwrite, comm);
     StopSignalScope stop_signals;  // a SIGTERM / SIGUSR1 / SIGINT becomes a checkpoint at a step boundary
     const StartState start = read_run_start(cfg, resuming ? out.string() : std::string(), comm);
-    if (root) fs::create_directories(out);
+    const nlohmann::json changes =
+        resuming ? check_resume_config(config_path, start, opt.accept_changes) : nlohmann::json::array();
+    if (!changes.empty() && root)
+      std::cerr << "sid: resuming with " << changes.size() << " change(s) to the checkpoint's configuration "
+                << "(--accept-changes): " << changes.dump() << "\n";
     if (!cfg.skin_given) cfg.sim.skin = 0.5 * start.r_max;
     Simulation sim(cfg.sim, MaterialTable(cfg.species, cfg.interaction));
     // Slabs along x, one per rank; faces snap to columns one pair cutoff + skin wide.
@@ -96,7 +135,12 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
                                : cfg.sim.domain.length(0) / cfg.impact->v0 / cfg.sim.dt;
     if (cfg.thermo_every == 0)
       cfg.thermo_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(planned / 100));
-    if (root && !resuming) std::ofstream(out / "config.toml") << config_echo(cfg);
+    // Past every check of the setup: only now is an earlier run replaced and the directory made.
+    if (root && !resuming) {
+      clear_earlier_run(out);
+      std::ofstream(out / "config.toml") << config_echo(cfg);
+    }
+    MPI_Barrier(comm);
     // A resumed run continues exactly where it stopped; a new run (also one starting from a checkpointed bed,
     // whose contact histories carry over) begins with the LIGGGHTS setup pass: lists, ghosts, t = 0 forces.
     if (!resuming) {
@@ -149,6 +193,7 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
       if (impact->sensors() && root)
         write_sensors_file((out / "sensors.h5").string(), impact->sensors()->record(), cfg.impact->v0);
     }
+    if (!changes.empty()) results["config_changes_on_resume"] = changes;
     write_run_summary(out, cfg, config_path, sim, *exchange, runner, n0, start.checkpoint, final_checkpoint,
                       results);
     if (!quiet) {

@@ -1,8 +1,10 @@
 #include "app/run_outputs.h"
 
+#include <iostream>
 #include <stdexcept>
 
 #include "core/field_packing.h"
+#include "io/append_files.h"
 #include "io/checkpoint.h"
 #include "io/h5md_snapshot.h"
 #include "io/liggghts_dump.h"
@@ -23,12 +25,23 @@ RunOutputs::RunOutputs(fs::path dir, const RunConfig& cfg, Simulation& sim, Doma
       comm_(comm),
       root_(ex.comm().rank() == 0),
       config_text_(config_echo(cfg)) {
+  static const char* const header =
+      "step,time_s,kinetic_J,rotational_J,elastic_J,contacts,max_overlap_over_R,rebuilds,stale_springs\n";
   if (root_) {
+    // A resumed run's appended files end at its checkpoint's step (rows written after it, or cut short by a
+    // kill, go): the run appends what follows exactly once.
+    const std::uint64_t step = sim.counters().step;
+    if (resuming) {
+      const std::uint64_t rows = cut_csv_after_step((dir_ / "thermo.csv").string(), step, header);
+      const std::uint64_t frames =
+          cfg.dump_every > 0 ? cut_dump_after_step((dir_ / "trajectory.dump").string(), step) : 0;
+      if (rows + frames > 0)
+        std::cerr << "sid: resuming at step " << step << ": cut " << rows << " thermo.csv row(s) and "
+                  << frames << " trajectory.dump frame(s) written after the checkpoint\n";
+    }
     thermo_.open(dir_ / "thermo.csv", resuming ? std::ios::app : std::ios::trunc);
     thermo_.precision(10);
-    if (!resuming)
-      thermo_ << "step,time_s,kinetic_J,rotational_J,elastic_J,contacts,max_overlap_over_R,rebuilds,"
-                 "stale_springs\n";
+    if (!resuming) thermo_ << header;
   }
   if (!resuming) write_thermo();
   if (cfg.dump_every > 0) {
@@ -85,6 +98,8 @@ std::string RunOutputs::write_checkpoint(const Runner& runner) {
   char name[64];
   std::snprintf(name, sizeof name, "step_%012llu.h5", static_cast<unsigned long long>(sim_.counters().step));
   const fs::path path = dir_ / "checkpoints" / name;
+  // What the appended files hold up to this step is on disk before the checkpoint that vouches for it.
+  flush_appended();
   CheckpointMeta meta;
   meta.config_text = config_text_;
   meta.extra_json = nlohmann::json{{"command", "run"}, {"runner", runner.state()}}.dump();
@@ -96,6 +111,13 @@ std::string RunOutputs::write_checkpoint(const Runner& runner) {
       fs::remove(all[k]);
   }
   return path.string();
+}
+
+void RunOutputs::flush_appended() {
+  if (!root_) return;
+  thermo_.flush();
+  if (traj_ && std::fflush(traj_) != 0) throw std::runtime_error("trajectory.dump: write failed");
+  if (!thermo_) throw std::runtime_error("thermo.csv: write failed");
 }
 
 void RunOutputs::close() {

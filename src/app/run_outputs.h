@@ -18,8 +18,8 @@ namespace sid {
 
 class RunOutputs {
  public:
-  // A resumed run appends to thermo.csv and trajectory.dump; a new one starts them with the t = 0 state
-  // (call after the setup pass).
+  // A resumed run appends to thermo.csv and trajectory.dump, first cut back to its checkpoint's step; a new
+  // one starts them with the t = 0 state (call after the setup pass).
   RunOutputs(std::filesystem::path dir, const RunConfig& cfg, Simulation& sim, DomainExchange& ex,
              MPI_Comm comm, bool resuming);
   ~RunOutputs();
@@ -36,6 +36,8 @@ class RunOutputs {
   std::string finish(const Runner& runner);
 
  private:
+  void flush_appended();  // rank 0: thermo.csv and trajectory.dump on disk (before a checkpoint)
+
   std::filesystem::path dir_;
   const RunConfig& cfg_;
   Simulation& sim_;
