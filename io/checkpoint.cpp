@@ -200,26 +200,26 @@ struct Silence {  // HDF5 prints its error stack by default; our messages say wh
 // disk, no longer matches it.
 struct MetaScalars {
   std::uint64_t particles = 0, pairs = 0, movers = 0, extra_bytes = 0;
-  const RestartState* st = nullptr;
-  const std::string* config = nullptr;
-  const std::string* rng = nullptr;
+  int walls = 0;
+  Vec3 box_lo, box_hi;
+  std::uint64_t step = 0;
+  double time = 0;
+  std::uint64_t rebuilds = 0, lost = 0, movers_removed = 0, stale_springs = 0;
+  std::string config, rng;
 };
 
 std::string metadata_record(const MetaScalars& m) {
-  const RestartState& st = *m.st;
   char buf[512];
+  auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
   std::snprintf(
       buf, sizeof buf,
       "particles %llu\npairs %llu\nmover_contacts %llu\nextra_bytes %llu\nwalls %d\nbox_lo %a %a %a\n"
       "box_hi %a %a %a\nstep %llu\ntime %a\nrebuilds %llu\nlost %llu\nmovers_removed %llu\n"
       "stale_springs %llu\n",
-      static_cast<unsigned long long>(m.particles), static_cast<unsigned long long>(m.pairs),
-      static_cast<unsigned long long>(m.movers), static_cast<unsigned long long>(m.extra_bytes), st.n_walls,
-      st.box_lo.x(), st.box_lo.y(), st.box_lo.z(), st.box_hi.x(), st.box_hi.y(), st.box_hi.z(),
-      static_cast<unsigned long long>(st.step), st.time, static_cast<unsigned long long>(st.rebuilds),
-      static_cast<unsigned long long>(st.lost), static_cast<unsigned long long>(st.movers_removed),
-      static_cast<unsigned long long>(st.stale_springs));
-  return std::string(buf) + "rng_state " + *m.rng + "\nconfig\n" + *m.config;
+      u(m.particles), u(m.pairs), u(m.movers), u(m.extra_bytes), m.walls, m.box_lo.x(), m.box_lo.y(),
+      m.box_lo.z(), m.box_hi.x(), m.box_hi.y(), m.box_hi.z(), u(m.step), m.time, u(m.rebuilds), u(m.lost),
+      u(m.movers_removed), u(m.stale_springs));
+  return std::string(buf) + "rng_state " + m.rng + "\nconfig\n" + m.config;
 }
 
 }  // namespace
@@ -288,16 +288,26 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     string_attr(f, "format", kFormat);
     attr(f, "format_version", H5T_NATIVE_INT, kFormatVersion);
     string_attr(f, "sid_version", "0.1.0");
-    attr(f, "particles", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
-    attr(f, "walls", H5T_NATIVE_INT, st.n_walls);
-    vec_attr(f, "box_lo", st.box_lo);
-    vec_attr(f, "box_hi", st.box_hi);
-    attr(f, "step", H5T_NATIVE_UINT64, st.step);
-    attr(f, "time", H5T_NATIVE_DOUBLE, st.time);
-    attr(f, "rebuilds", H5T_NATIVE_UINT64, st.rebuilds);
-    attr(f, "lost", H5T_NATIVE_UINT64, st.lost);
-    attr(f, "movers_removed", H5T_NATIVE_UINT64, st.movers_removed);
-    attr(f, "stale_springs", H5T_NATIVE_UINT64, st.stale_springs);
+    // Counters that each rank keeps for its own grains are stored as their totals (restore gives them to rank
+    // 0).
+    MetaScalars m;
+    m.particles = total, m.walls = st.n_walls, m.box_lo = st.box_lo, m.box_hi = st.box_hi;
+    m.step = st.step, m.time = st.time, m.rebuilds = st.rebuilds;
+    std::uint64_t sums[5] = {st.lost, st.movers_removed, st.stale_springs, st.pairs.size(), st.movers.size()};
+    MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_UINT64_T, MPI_SUM, comm);
+    m.lost = sums[0], m.movers_removed = sums[1], m.stale_springs = sums[2], m.pairs = sums[3],
+    m.movers = sums[4];
+    m.config = meta.config_text, m.rng = meta.rng_state;
+    attr(f, "particles", H5T_NATIVE_UINT64, m.particles);
+    attr(f, "walls", H5T_NATIVE_INT, m.walls);
+    vec_attr(f, "box_lo", m.box_lo);
+    vec_attr(f, "box_hi", m.box_hi);
+    attr(f, "step", H5T_NATIVE_UINT64, m.step);
+    attr(f, "time", H5T_NATIVE_DOUBLE, m.time);
+    attr(f, "rebuilds", H5T_NATIVE_UINT64, m.rebuilds);
+    attr(f, "lost", H5T_NATIVE_UINT64, m.lost);
+    attr(f, "movers_removed", H5T_NATIVE_UINT64, m.movers_removed);
+    attr(f, "stale_springs", H5T_NATIVE_UINT64, m.stale_springs);
     string_attr(f, "config", meta.config_text);
     string_attr(f, "rng_state", meta.rng_state);
     // The command's state (a runner with its stages: detectors of a sensor grid can be megabytes) as a
@@ -310,11 +320,8 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     attr(f, "extra_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(n_extra));
     write_block(f, "extra", H5T_NATIVE_CHAR, extra.data(), rank == 0 ? n_extra : 0, 1, 0, n_extra);
     {
-      std::uint64_t np = st.pairs.size(), nm = st.movers.size();
-      MPI_Allreduce(MPI_IN_PLACE, &np, 1, MPI_UINT64_T, MPI_SUM, comm);
-      MPI_Allreduce(MPI_IN_PLACE, &nm, 1, MPI_UINT64_T, MPI_SUM, comm);
-      const std::string rec = metadata_record(
-          {static_cast<std::uint64_t>(total), np, nm, n_extra, &st, &meta.config_text, &meta.rng_state});
+      m.extra_bytes = n_extra;
+      const std::string rec = metadata_record(m);
       attr(f, "metadata_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(rec.size()));
       write_block(f, "metadata", H5T_NATIVE_CHAR, rec.data(), rank == 0 ? rec.size() : 0, 1, 0, rec.size());
     }
@@ -418,13 +425,13 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
                         rng = read_string_attr(f, "rng_state", path);
       const auto nb = read_attr<std::uint64_t>(f, "metadata_bytes", H5T_NATIVE_UINT64, path);
       const auto bytes = read_all<char>(f, "metadata", H5T_NATIVE_CHAR, nb, 1, path);
-      const MetaScalars m{n,
-                          read_attr<std::uint64_t>(f, "pairs", H5T_NATIVE_UINT64, path),
-                          read_attr<std::uint64_t>(f, "mover_contacts", H5T_NATIVE_UINT64, path),
-                          read_attr<std::uint64_t>(f, "extra_bytes", H5T_NATIVE_UINT64, path),
-                          &st,
-                          &config,
-                          &rng};
+      MetaScalars m;
+      m.particles = n, m.walls = st.n_walls, m.box_lo = st.box_lo, m.box_hi = st.box_hi, m.step = st.step;
+      m.time = st.time, m.rebuilds = st.rebuilds, m.lost = st.lost, m.movers_removed = st.movers_removed;
+      m.stale_springs = st.stale_springs, m.config = config, m.rng = rng;
+      m.pairs = read_attr<std::uint64_t>(f, "pairs", H5T_NATIVE_UINT64, path);
+      m.movers = read_attr<std::uint64_t>(f, "mover_contacts", H5T_NATIVE_UINT64, path);
+      m.extra_bytes = read_attr<std::uint64_t>(f, "extra_bytes", H5T_NATIVE_UINT64, path);
       if (metadata_record(m) != std::string(bytes.begin(), bytes.end()))
         throw CheckpointError(path +
                               ": refused: its attributes (step, time, counters, configuration) differ "

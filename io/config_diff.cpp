@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <charconv>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -12,17 +13,34 @@ namespace {
 
 using Flat = std::map<std::string, std::string>;
 
+// A value as TOML text, numbers in their shortest exact form (0.8, not 0.80000000000000004).
+std::string value_text(const toml::node& n) {
+  if (const auto* d = n.as_floating_point()) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, d->get());
+    return std::string(buf, r.ptr);
+  }
+  if (const toml::array* a = n.as_array()) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) s += (i ? ", " : "") + value_text(*a->get(i));
+    return s + "]";
+  }
+  std::ostringstream s;
+  n.visit([&s](const auto& v) { s << v; });
+  return s.str();
+}
+
 void flatten(const toml::node& n, const std::string& path, Flat& out) {
   if (const toml::table* t = n.as_table()) {
-    for (const auto& [k, v] : *t)
-      flatten(v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()), out);
+    for (const auto& [k, v] : *t) {
+      const std::string key(k.str());
+      flatten(v, path.empty() ? key : path + "." + key, out);
+    }
   } else if (const toml::array* a = n.as_array(); a && a->is_array_of_tables()) {
     for (std::size_t i = 0; i < a->size(); ++i)
       flatten(*a->get(i), path + "[" + std::to_string(i) + "]", out);
   } else {
-    std::ostringstream s;
-    n.visit([&s](const auto& v) { s << v; });
-    out[path] = s.str();
+    out[path] = value_text(n);
   }
 }
 

@@ -89,7 +89,9 @@ StartState read_run_start(RunConfig& cfg, const std::string& resume_dir, MPI_Com
     }
     if (st.checkpoint.empty())
       throw ConfigError(resume_dir + ": no valid checkpoint in " +
-                        (std::filesystem::path(resume_dir) / "checkpoints").string());
+                        (std::filesystem::path(resume_dir) / "checkpoints").string() +
+                        " (stopped before its first one): start the run again with `sid run CONFIG -o " +
+                        resume_dir + " --overwrite`");
     scan_radii(st);
   } else if (!cfg.checkpoint_initial.empty()) {
     st = read_checkpoint_start(cfg.checkpoint_initial, cfg.species, comm);

@@ -111,9 +111,11 @@ void Simulation::restore(const RestartState& all) {
   c_.step = all.step;
   c_.time = all.time;
   c_.rebuilds = all.rebuilds;
-  c_.lost = all.lost;
-  c_.movers_removed = all.movers_removed;
-  c_.stale_springs = all.stale_springs;
+  // Per-rank counters: the checkpoint holds their totals, which rank 0 carries on (summaries sum the ranks).
+  const bool first = ex_->rank() == 0;
+  c_.lost = first ? all.lost : 0;
+  c_.movers_removed = first ? all.movers_removed : 0;
+  c_.stale_springs = first ? all.stale_springs : 0;
   ready_ = true;
 }
 
