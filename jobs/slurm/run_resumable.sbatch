@@ -16,7 +16,7 @@ SID=${SID:-build/bin/sid}
 if ls "${RUN}"/checkpoints/step_*.h5 >/dev/null 2>&1; then
   srun "$SID" run --resume "$RUN"
 else
-  srun "$SID" run "$CONFIG" -o "$RUN"
+  srun "$SID" run "$CONFIG" -o "$RUN" --overwrite  # no checkpoint: at most a cut first attempt
 fi
 rc=$?
 if [ $rc -eq 75 ]; then

@@ -123,7 +123,8 @@ std::vector<std::string> sid_command(const nlohmann::json& plan, const TaskPaths
   } else if (resume) {
     cmd.insert(cmd.end(), {"run", "--resume", t.output.string()});
   } else {
-    cmd.insert(cmd.end(), {"run", t.config.string(), "-o", t.output.string()});
+    // The task's directory is the campaign's: an attempt cut before its first checkpoint starts over.
+    cmd.insert(cmd.end(), {"run", t.config.string(), "-o", t.output.string(), "--overwrite"});
   }
   return cmd;
 }
