@@ -128,8 +128,9 @@ std::string SlabDecomposition::too_many_ranks_message(int ranks) const {
   std::ostringstream m;
   m << ranks << " ranks requested but a " << geo_.x_hi - geo_.x_lo << " m channel with slabs of at least "
     << geo_.min_thickness << " m (pair cutoff + skin) snapped to " << geo_.column_width
-    << " m sensor columns allows at most " << max_ranks() << " (each slab needs " << min_columns_
-    << " whole columns, the last one " << min_columns_last_ << ")";
+    << " m columns (the sensor pitch, or the interaction range without sensors) allows at most "
+    << max_ranks() << " (each slab needs " << min_columns_ << " whole columns, the last one "
+    << min_columns_last_ << "): run on at most " << max_ranks() << " ranks, or lengthen [domain] length";
   return m.str();
 }
 

@@ -404,6 +404,12 @@ void read_generate(const toml::table& root, const std::string& path, RunConfig& 
     else
       g.region = {d.lo[0], d.hi[0], d.lo[1], d.hi[1], d.lo[2], d.hi[2]};
     g.spacing = r.non_negative("spacing", 0);
+    if (const double dia = 2.0 * c.species[g.species].radius; g.spacing > 0 && g.spacing < dia) {
+      std::ostringstream m;  // refused before a lattice is allocated
+      m << g.spacing << " m is below one diameter of species " << c.species[g.species].name << " ("
+        << dia << " m): the grains would start overlapping; use at least one diameter";
+      r.fail("spacing", m.str());
+    }
     if (auto s = r.integer("seed")) g.seed = static_cast<std::uint64_t>(*s);
     if (auto v = r.numbers("velocity", 3)) g.velocity = Vec3((*v)[0], (*v)[1], (*v)[2]);
     r.finish();

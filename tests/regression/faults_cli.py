@@ -3,7 +3,10 @@
   - an unknown option or a missing argument: exit 2 (not CLI11's 104-109);
   - `sid run --resume DIR --steps N` with N not above the checkpoint's step: exit 2, the run left untouched;
   - a [[set]] that selects nothing: a warning naming it;
-  - Ctrl-C (SIGINT) checkpoints like SIGTERM: exit 75, and --resume then ends bit for bit as a straight run.
+  - Ctrl-C (SIGINT) checkpoints like SIGTERM: exit 75, and --resume then ends bit for bit as a straight run;
+  - a periodic width below twice the pair cutoff + skin: exit 2 naming [domain] width, the bound and what to
+    change (it was exit 1 from the engine); a cubic [generate] spacing below one diameter: exit 2 naming the key,
+    refused before a lattice is allocated (spacing = 1e-4 m allocated until bad_alloc).
 usage: faults_cli.py SID WORKDIR"""
 import filecmp
 import os
@@ -73,5 +76,29 @@ if proc.returncode == 75:
     p = sid("run", "--resume", "ctrlc", "-q")
     same = p.returncode == 0 and filecmp.cmp("straight/final.dump", "ctrlc/final.dump", shallow=False)
     check("... resumed after SIGINT: bit for bit the straight run", same)
+GAS = """[domain]
+length = 0.03
+width = {width}
+height = 0.03
+walls = ["xlo", "xhi", "zlo"]
+[[species]]
+name = "base"
+[generate]
+pattern = "{pattern}"
+{extra}region = [0.0, 0.03, 0.0, {width}, 0.0, 0.015]
+[run]
+steps = 10
+"""
+open("narrow.toml", "w").write(GAS.format(width=0.003, pattern="random", extra="count = 2\nseed = 1\n"))
+p = sid("run", "narrow.toml", "-q")
+check("a periodic width below 2 x (cutoff + skin): exit 2 naming the key, the bound and the remedy",
+      p.returncode == 2 and "[domain] width" in p.stderr and "0.00625 m" in p.stderr and "lower [run] skin" in
+      p.stderr, f"-> exit {p.returncode}: {p.stderr.strip()[:200]}")
+open("dense.toml", "w").write(GAS.format(width=0.03, pattern="cubic", extra="spacing = 1e-4\n"))
+t0 = time.time()
+p = sid("run", "dense.toml", "-q", timeout=60)
+check("a cubic spacing below one diameter: exit 2 naming [generate] spacing, before allocating",
+      p.returncode == 2 and "[generate] spacing" in p.stderr and time.time() - t0 < 30,
+      f"-> exit {p.returncode} in {time.time() - t0:.1f} s: {p.stderr.strip()[:200]}")
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
