@@ -9,11 +9,13 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
 #include "decomposition/slab_decomposition.h"
 #include "decomposition/voronoi_parallel.h"
+#include "io/checkpoint.h"
 #include "io/liggghts_data.h"
 
 namespace sid {
@@ -53,6 +55,52 @@ std::vector<IdPhi> gather_phi(const std::vector<VoronoiParticle>& p, const std::
   return all;
 }
 
+// Counts the frames of a text dump: the command reads one bed, and which frame is meant must not be a guess.
+int dump_frames(const std::string& path) {
+  std::ifstream in(path);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) n += line.rfind("ITEM: TIMESTEP", 0) == 0 ? 1 : 0;
+  return n;
+}
+
+bool is_hdf5(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  return in && std::string(sig, 8) == std::string("\x89HDF\r\n\x1a\n", 8);
+}
+
+// The bed to tessellate: a LIGGGHTS data file, a one-frame text dump, or a sid checkpoint (bed.h5 of sid
+// prepare, a run's checkpoint), whose frozen grains come back in `frozen`.
+DataFile read_packing_input(const std::string& path, MPI_Comm comm, std::set<std::int64_t>& frozen) {
+  if (is_hdf5(path)) {
+    RestartState st;
+    try {
+      st = read_checkpoint(path, comm);
+    } catch (const CheckpointError& e) {
+      throw std::runtime_error(std::string(e.what()) +
+                               " (sid packing reads sid checkpoints, data files, dumps)");
+    }
+    DataFile d;
+    d.lo = st.box_lo, d.hi = st.box_hi;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      DataAtom a;
+      a.id = st.id[i], a.x = st.x[i], a.diameter = 2.0 * st.radius[i];
+      d.atoms.push_back(a);
+      if (st.flags[i] & kFrozen) frozen.insert(st.id[i]);
+    }
+    return d;
+  }
+  if (is_liggghts_dump(path)) {
+    if (const int n = dump_frames(path); n > 1)
+      throw std::runtime_error(path + " holds " + std::to_string(n) +
+                               " frames; sid packing measures one bed: give a one-frame dump (e.g. the run's "
+                               "final.dump) or a checkpoint");
+    return read_liggghts_dump_as_bed(path, std::vector<double>(64, 2500.0));
+  }
+  return read_liggghts_data(path);
+}
+
 }  // namespace
 
 CLI::App* add_packing_subcommand(CLI::App& app, PackingCommandOptions& opt) {
@@ -62,7 +110,9 @@ CLI::App* add_packing_subcommand(CLI::App& app, PackingCommandOptions& opt) {
   cmd->add_option("file", opt.file, "LIGGGHTS data file or text dump")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--periodic-y,!--no-periodic-y", opt.periodic_y, "y (width) periodic (default on)");
   cmd->add_flag("--periodic-x", opt.periodic_x, "x periodic instead of end walls");
-  cmd->add_option("--bin", opt.bin, "profile bin width in m (default 2 R_max)")->check(CLI::PositiveNumber);
+  cmd->add_option("--bin", opt.bin, "profile bin width in m (default 2 R_max)")
+      ->check(
+          CLI::Validator([](std::string& v) { return std::stod(v) > 0 ? "" : "must be > 0 (m)"; }, "> 0"));
   cmd->add_option("--out", opt.out, "write PREFIX_profile.csv and PREFIX_particles.csv");
   cmd->add_flag("--json", opt.json, "print a JSON summary (with the profile) instead of text");
   cmd->add_option("--frozen-below", opt.frozen_below, "centres below this z (m) are frozen floor particles");
@@ -83,12 +133,12 @@ int packing_command(const PackingCommandOptions& opt) {
 
   // Every rank reads the file and keeps its slab: errors here are the same on every rank.
   DataFile data;
+  std::set<std::int64_t> frozen_from_file;  // a checkpoint's frozen grains (the floor raft)
   Domain d;
   std::vector<VoronoiParticle> mine;
   double x_lo = 0, x_hi = 0;
   try {
-    data = is_liggghts_dump(opt.file) ? read_liggghts_dump_as_bed(opt.file, std::vector<double>(64, 2500.0))
-                                      : read_liggghts_data(opt.file);
+    data = read_packing_input(opt.file, comm, frozen_from_file);
     if (data.atoms.empty()) throw std::runtime_error(opt.file + ": no atoms");
     d.lo = data.lo;
     d.hi = data.hi;
@@ -108,7 +158,9 @@ int packing_command(const PackingCommandOptions& opt) {
     x_hi = size > 1 ? slabs.hi(rank) : d.hi[0];
     for (const auto& a : data.atoms)
       if (size == 1 || slabs.owner(a.x[0]) == rank)
-        mine.push_back({a.id, a.x, 0.5 * a.diameter, a.x[2] < opt.frozen_below});
+        mine.push_back(
+            {a.id, a.x, 0.5 * a.diameter,
+             std::isnan(opt.frozen_below) ? frozen_from_file.count(a.id) > 0 : a.x[2] < opt.frozen_below});
   } catch (const std::exception& e) {  // bad file or too many ranks for the box
     if (root) std::cerr << "sid packing: " << e.what() << "\n";
     return 2;
@@ -136,6 +188,16 @@ int packing_command(const PackingCommandOptions& opt) {
 
   const VoronoiProfile& pr = res.profile;
   const VoronoiLayout& l = pr.layout;
+  // No cells between the floor and surface layers (a bed thinner than both, a few grains): say why, no nan.
+  if (pr.n_phi0 == 0 || !std::isfinite(pr.phi0)) {
+    std::cerr << "sid packing: " << opt.file << ": no grains between floor + " << opt.floor_layer
+              << " R_max and surface - " << opt.surface_layer << " R_max (floor " << l.floor_z
+              << " m, surface "
+              << (std::isfinite(l.h_surface) ? std::to_string(l.h_surface) + " m" : std::string("undefined"))
+              << ", R_max " << l.r_max << " m, " << data.atoms.size()
+              << " grains): phi0 is undefined; lower --floor-layer / --surface-layer, or give a deeper bed\n";
+    return 2;
+  }
   const double R = l.r_max, n = static_cast<double>(data.atoms.size());
   if (!opt.out.empty()) {
     std::ofstream pf(opt.out + "_profile.csv"), qf(opt.out + "_particles.csv");

@@ -27,7 +27,7 @@ with open(cfg, "w") as f:
             impact_sets((6.0, 0.5, 1.0)))
 env = ENV
 out = os.path.join(WORK, f"np{NP}")
-r = subprocess.run(["mpirun", "-np", str(NP), "--oversubscribe", SID, "run", cfg, "-o", out], env=env, check=True,
+r = subprocess.run(["mpirun", "-np", str(NP), "--oversubscribe", SID, "run", cfg, "-o", out, "--overwrite"], env=env, check=True,
                    capture_output=True, text=True)
 print("\n".join(l for l in r.stdout.splitlines() if "rebalanced" in l))
 if CASE == "rebalance" and NP > 1 and "rebalanced" not in r.stdout:

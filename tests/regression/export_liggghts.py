@@ -21,7 +21,7 @@ env = ENV
 exp = os.path.join(WORK, "liggghts")
 subprocess.run([SID, "export-liggghts", cfg, "-o", exp], env=env, check=True)
 subprocess.run(["liggghts", "-in", "in.sid", "-log", "log.liggghts", "-screen", "none"], cwd=exp, env=env, check=True)
-subprocess.run([SID, "run", cfg, "-o", os.path.join(WORK, "sid"), "-q"], env=env, check=True)
+subprocess.run([SID, "run", cfg, "-o", os.path.join(WORK, "sid"), "-q", "--overwrite"], env=env, check=True)
 
 
 lig, sid = read_dump(os.path.join(exp, "dump0.txt")), read_dump(os.path.join(WORK, "sid", "final.dump"))

@@ -85,7 +85,7 @@ velocity = [1.0, 0, 0]
 for np_ in (1, 2):
     out = os.path.join(WORK, f"np{np_}")
     shutil.rmtree(out, ignore_errors=True)
-    subprocess.run(["mpirun", "-np", str(np_), "--oversubscribe", SID, "run", cfg, "-o", out, "-q"], env=ENV,
+    subprocess.run(["mpirun", "-np", str(np_), "--oversubscribe", SID, "run", cfg, "-o", out, "-q", "--overwrite"], env=ENV,
                    check=True)
     snaps = os.path.join(out, "snapshots")
     s100, s200 = os.path.join(snaps, "step_000000100.h5"), os.path.join(snaps, "step_000000200.h5")
@@ -125,7 +125,7 @@ for np_ in (1, 2):
     with open(rcfg, "w") as f:
         f.write(species + f'[run]\ninitial = "{last}"\nsteps = 0\n')
     again = os.path.join(out, "again")
-    r = subprocess.run(["mpirun", "-np", str(np_), "--oversubscribe", SID, "run", rcfg, "-o", again, "-q"],
+    r = subprocess.run(["mpirun", "-np", str(np_), "--oversubscribe", SID, "run", rcfg, "-o", again, "-q", "--overwrite"],
                        env=ENV, capture_output=True, text=True)
     check(r.returncode == 0, f"np={np_}: sid run takes the converted dump as [run] initial" + note(r))
     if r.returncode == 0:

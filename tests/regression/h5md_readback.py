@@ -35,7 +35,7 @@ def check(cond, what):
 
 for np_ in (1, 2):
     out = os.path.join(WORK, f"np{np_}")
-    subprocess.run(["mpirun", "-np", str(np_), "--oversubscribe", SID, "run", cfg, "-o", out, "-q"], env=env,
+    subprocess.run(["mpirun", "-np", str(np_), "--oversubscribe", SID, "run", cfg, "-o", out, "-q", "--overwrite"], env=env,
                    check=True)
     snap = os.path.join(out, "snapshots", "step_000000200.h5")
     check(os.path.exists(snap) and os.path.exists(os.path.join(out, "snapshots", "step_000000100.h5")),

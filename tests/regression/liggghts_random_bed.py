@@ -101,7 +101,7 @@ def run_sid(name, cfg, ranks=1):
     os.makedirs(d, exist_ok=True)
     path = os.path.join(d, "run.toml")
     open(path, "w").write(cfg)
-    cmd = [SID, "run", path, "-o", os.path.join(d, "out"), "-q"]
+    cmd = [SID, "run", path, "-o", os.path.join(d, "out"), "-q", "--overwrite"]
     if ranks > 1:
         cmd = ["mpirun", "--oversubscribe", "-np", str(ranks)] + cmd
     subprocess.run(cmd, env=ENV, check=True)

@@ -74,7 +74,7 @@ def run_sid(d, impact, steps):
                             interaction='history = "liggghts"\n') +
                 (impact_sets((1.0, 0, 0)) if impact else ""))
     out = os.path.join(d, f"sid{steps}")
-    subprocess.run([SID, "run", cfg, "-o", out, "-q"], env=ENV, check=True)
+    subprocess.run([SID, "run", cfg, "-o", out, "-q", "--overwrite"], env=ENV, check=True)
     return read_dump(os.path.join(out, "final.dump"))
 
 

@@ -85,7 +85,7 @@ if MODE == "preset":
         with open("from_bed.toml", "w") as f:
             f.write(f'[run]\ninitial = "{os.path.abspath(name)}/bed.h5"\nsteps = 300\n'
                     "[[set]]\nregion = [-1, 0.0025, -1, 1, -1, 1]\nvelocity = [1.0, 0.0, 0.0]\n")
-        run(["run", "from_bed.toml", "-q"])
+        run(["run", "from_bed.toml", "-q", "--overwrite"])
         from sidtest import read_dump
         a, b = read_dump(f"{name}/bed.dump"), read_dump("from_bed/final.dump")
         if a.shape != b.shape:

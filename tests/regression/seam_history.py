@@ -107,7 +107,7 @@ open(cfg, "w").write(CONFIG)
 
 def run(ranks):
     out = os.path.join(WORK, f"np{ranks}")
-    cmd = [SID, "run", cfg, "-o", out, "-q"]
+    cmd = [SID, "run", cfg, "-o", out, "-q", "--overwrite"]
     if ranks > 1:
         cmd = ["mpirun", "--oversubscribe", "-np", str(ranks)] + cmd
     subprocess.run(cmd, env=ENV, check=True)
