@@ -406,8 +406,8 @@ void read_generate(const toml::table& root, const std::string& path, RunConfig& 
     g.spacing = r.non_negative("spacing", 0);
     if (const double dia = 2.0 * c.species[g.species].radius; g.spacing > 0 && g.spacing < dia) {
       std::ostringstream m;  // refused before a lattice is allocated
-      m << g.spacing << " m is below one diameter of species " << c.species[g.species].name << " ("
-        << dia << " m): the grains would start overlapping; use at least one diameter";
+      m << g.spacing << " m is below one diameter of species " << c.species[g.species].name << " (" << dia
+        << " m): the grains would start overlapping; use at least one diameter";
       r.fail("spacing", m.str());
     }
     if (auto s = r.integer("seed")) g.seed = static_cast<std::uint64_t>(*s);
@@ -446,6 +446,14 @@ void read_prepare(const toml::table& root, const std::string& path, const std::f
         d.hi[a] = d.lo[a] + (a == 0 ? 1600.0 : a == 1 ? 16.0 : 160.0) * base_r;
         c.box_given[a] = true;
       }
+    // Shaved at its height, a channel lower than a floor raft and a layer of grains holds no bed.
+    if (const double h = (d.hi[2] - d.lo[2]) / base_r; h < 4.0) {
+      std::ostringstream m;
+      m << "the channel (size_in_radii or [domain] height) is " << h
+        << " R high: below 4 R (the floor raft and one layer) every grain is shaved "
+        << "off; give a height of at least 4 R";
+      r.fail("size_in_radii", m.str());
+    }
     if (auto f = r.numbers("fractions", 0)) {
       if (f->size() != c.species.size())
         r.fail("fractions",

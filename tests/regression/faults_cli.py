@@ -6,7 +6,8 @@
   - Ctrl-C (SIGINT) checkpoints like SIGTERM: exit 75, and --resume then ends bit for bit as a straight run;
   - a periodic width below twice the pair cutoff + skin: exit 2 naming [domain] width, the bound and what to
     change (it was exit 1 from the engine); a cubic [generate] spacing below one diameter: exit 2 naming the key,
-    refused before a lattice is allocated (spacing = 1e-4 m allocated until bad_alloc).
+    refused before a lattice is allocated (spacing = 1e-4 m allocated until bad_alloc); `sid prepare` of a
+    channel lower than 4 R: exit 2 (it shaved every grain and wrote an empty bed.h5).
 usage: faults_cli.py SID WORKDIR"""
 import filecmp
 import os
@@ -100,5 +101,10 @@ p = sid("run", "dense.toml", "-q", timeout=60)
 check("a cubic spacing below one diameter: exit 2 naming [generate] spacing, before allocating",
       p.returncode == 2 and "[generate] spacing" in p.stderr and time.time() - t0 < 30,
       f"-> exit {p.returncode} in {time.time() - t0:.1f} s: {p.stderr.strip()[:200]}")
+open("thin.toml", "w").write('[[species]]\nname = "base"\n[prepare]\nsize_in_radii = [40, 8, 0.5]\n')
+p = sid("prepare", "thin.toml", "-q", timeout=60)
+check("sid prepare of a channel 0.5 R high: exit 2 naming size_in_radii (it settled an empty bed)",
+      p.returncode == 2 and "size_in_radii" in p.stderr and not os.path.exists("thin/bed.h5"),
+      f"-> exit {p.returncode}: {p.stderr.strip()[:200]}")
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
