@@ -267,6 +267,8 @@ void read_domain(const toml::table& root, const std::string& path, RunConfig& c)
         d.hi[a] = origin[a] + *v;
         c.box_given[a] = true;
       }
+    c.shape_given = t->contains("periodic_x") || t->contains("periodic_y") || t->contains("periodic_z") ||
+                    t->contains("walls");
     d.periodic[0] = r.boolean("periodic_x").value_or(false);
     d.periodic[1] = r.boolean("periodic_y").value_or(true);
     d.periodic[2] = r.boolean("periodic_z").value_or(false);
@@ -435,11 +437,6 @@ void read_prepare(const toml::table& root, const std::string& path, const std::f
         c.box_given[a] = true;
       }
     }
-    for (int a = 0; a < 3; ++a)  // the paper's channel: 1600 R x 16 R x 160 R
-      if (!c.box_given[a]) {
-        d.hi[a] = d.lo[a] + (a == 0 ? 1600.0 : a == 1 ? 16.0 : 160.0) * base_r;
-        c.box_given[a] = true;
-      }
     if (auto f = r.numbers("fractions", 0)) {
       if (f->size() != c.species.size())
         r.fail("fractions",
@@ -485,6 +482,14 @@ void read_prepare(const toml::table& root, const std::string& path, const std::f
       p.from = q.string();
     }
     p.shave = r.boolean("shave").value_or(p.from.empty());
+    // A new channel is the paper's 1600 R x 16 R x 160 R unless sized; a resettle keeps its bed's box
+    // (app/start_state.h adopt_bed_geometry), so only the sizes given here apply.
+    if (p.from.empty())
+      for (int a = 0; a < 3; ++a)
+        if (!c.box_given[a]) {
+          d.hi[a] = d.lo[a] + (a == 0 ? 1600.0 : a == 1 ? 16.0 : 160.0) * base_r;
+          c.box_given[a] = true;
+        }
     r.finish();
     if (c.generate || !c.initial.empty())
       throw ConfigError(path +
@@ -675,6 +680,24 @@ std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r
   if (ratio > 0.02) throw ConfigError(o.str() + " (limit 2 %)");
   if (ratio > 0.01) return "warning: " + o.str() + " (above 1 %)";
   return {};
+}
+
+std::optional<ChannelShape> channel_shape_of_echo(const std::string& config_text) {
+  toml::table root;
+  try {
+    root = toml::parse(config_text);
+  } catch (const toml::parse_error&) {
+    return std::nullopt;
+  }
+  const toml::table* d = root["domain"].as_table();
+  if (!d) return std::nullopt;
+  ChannelShape s;
+  const char* keys[3] = {"periodic_x", "periodic_y", "periodic_z"};
+  for (int a = 0; a < 3; ++a) s.periodic[a] = (*d)[keys[a]].value_or(s.periodic[a]);
+  if (const toml::array* w = (*d)["walls"].as_array())
+    for (const auto& e : *w)
+      if (auto n = e.value<std::string>()) s.walls.push_back(*n);
+  return s;
 }
 
 std::string config_echo(const RunConfig& c) {

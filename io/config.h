@@ -34,6 +34,7 @@ struct RunConfig {
   std::string path;        // the config file
   SimulationSettings sim;  // domain (box filled from the data file if not given), walls, g, dt, skin
   bool box_given[3] = {false, false, false};
+  bool shape_given = false;  // [domain] gives a periodic_* or walls key (else a bed's own apply)
   std::vector<Species> species;
   InteractionParams interaction;
   std::uint64_t steps = 0;
@@ -69,5 +70,13 @@ RunConfig load_config(const std::string& path);
 std::string check_timestep(const RunConfig& c, const MaterialTable& mt, double r_min, double speed);
 // TOML text of the effective configuration (defaults filled in).
 std::string config_echo(const RunConfig& c);
+
+// The channel shape a bed was made in, from its checkpoint's config echo: periodic axes and walls (empty
+// when the text holds no [domain] table).
+struct ChannelShape {
+  std::array<bool, 3> periodic = {false, true, false};
+  std::vector<std::string> walls;
+};
+std::optional<ChannelShape> channel_shape_of_echo(const std::string& config_text);
 
 }  // namespace sid

@@ -38,15 +38,32 @@ StartState read_stage_checkpoint(const fs::path& out, const RunConfig& cfg, MPI_
   return st;
 }
 
+// A resettle keeps the bed's channel (the rule of every command that reads a bed); a size the config gives
+// that is not the bed's would be a new channel, which is poured, not resettled.
+void take_bed_channel(RunConfig& cfg, StartState& from, bool quiet) {
+  adopt_bed_geometry(cfg, from);
+  const BedGeometry& g = from.geometry;
+  if (!g.differs.empty()) {
+    std::string what;
+    for (const std::string& s : g.differs) what += (what.empty() ? "" : "; ") + s;
+    throw ConfigError(cfg.path + ": [prepare] from = \"" + cfg.prepare->from +
+                      "\": the config sizes a channel that is not the bed's: " + what +
+                      ". A resettle keeps the bed's channel: drop size_in_radii / [domain] length, width, "
+                      "height to take the bed's box, or drop `from` to pour a new channel of this size");
+  }
+  if (!quiet)
+    std::printf("sid prepare: resettle in the bed's channel: %s\n", describe_bed_geometry(cfg, g).c_str());
+}
+
 void print_banner(const RunConfig& cfg, const PreparePlan& plan, const FillLattice& lat, std::int64_t placed,
                   int ranks) {
   const PrepareSpec& P = *cfg.prepare;
   const Domain& d = cfg.sim.domain;
   const double base_r = cfg.species.front().radius;
-  std::printf(
-      "sid prepare: %s fill of a %.4g x %.4g x %.4g m channel (%.0f R x %.0f R x %.0f R), %lld grains",
-      P.from.empty() ? P.preset.c_str() : "resettle", d.length(0), d.length(1), plan.height,
-      d.length(0) / base_r, d.length(1) / base_r, plan.height / base_r, static_cast<long long>(placed));
+  std::printf("sid prepare: %s of a %.4g x %.4g x %.4g m channel (%.0f R x %.0f R x %.0f R), %lld grains",
+              P.from.empty() ? (P.preset + " fill").c_str() : "resettle", d.length(0), d.length(1),
+              plan.height, d.length(0) / base_r, d.length(1) / base_r, plan.height / base_r,
+              static_cast<long long>(placed));
   std::printf(", dt = %.3g s%s\n", plan.dt,
               ranks > 1 ? (", " + std::to_string(ranks) + " ranks").c_str() : "");
   if (P.from.empty())
@@ -72,6 +89,7 @@ int prepare_command(const PrepareOptions& opt, MPI_Comm comm) {
     Domain& d = cfg.sim.domain;
     // The grains: a new fill of the species in use, or an existing bed to resettle.
     StartState from = P.from.empty() ? StartState{} : read_bed_file(P.from, cfg.species, comm);
+    if (!P.from.empty()) take_bed_channel(cfg, from, quiet);
     if (P.from.empty()) fill_radii(cfg, from.r_min, from.r_max);
     if (!cfg.skin_given) cfg.sim.skin = 0.5 * from.r_max;
     cfg.sim.lost = LostPolicy::kDelete;  // grains bouncing over an end wall during the fill are counted

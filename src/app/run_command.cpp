@@ -73,6 +73,8 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     StopSignalScope stop_signals;  // a SIGTERM / SIGUSR1 / SIGINT becomes a checkpoint at a step boundary
     const StartState start = read_run_start(cfg, resuming ? out.string() : std::string(), comm);
     if (root) fs::create_directories(out);
+    if (!quiet && !resuming && !start.geometry.source.empty())
+      std::cout << "sid: the bed's channel: " << describe_bed_geometry(cfg, start.geometry) << "\n";
     if (!cfg.skin_given) cfg.sim.skin = 0.5 * start.r_max;
     Simulation sim(cfg.sim, MaterialTable(cfg.species, cfg.interaction));
     // Slabs along x, one per rank; faces snap to columns one pair cutoff + skin wide.

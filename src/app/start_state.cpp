@@ -1,8 +1,11 @@
 #include "app/start_state.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "engine/generators.h"
 #include "io/liggghts_dump.h"
@@ -20,14 +23,6 @@ void scan_radii(StartState& st) {
   }
 }
 
-void adopt_box(RunConfig& cfg, const Vec3& lo, const Vec3& hi) {
-  for (int a = 0; a < 3; ++a)  // the bed's box unless [domain] gives the size
-    if (!cfg.box_given[a]) {
-      cfg.sim.domain.lo[a] = lo[a];
-      cfg.sim.domain.hi[a] = hi[a];
-    }
-}
-
 }  // namespace
 
 StartState read_checkpoint_start(const std::string& path, const std::vector<Species>& species,
@@ -38,7 +33,7 @@ StartState read_checkpoint_start(const std::string& path, const std::vector<Spec
   } catch (const CheckpointError& e) {
     throw ConfigError(e.what());
   }
-  st.checkpoint = path;
+  st.checkpoint = st.file = path;
   for (std::int32_t sp : st.restart.species)
     if (sp >= static_cast<std::int32_t>(species.size()))
       throw ConfigError(path + ": the bed has species " + std::to_string(sp + 1) + " but only " +
@@ -64,6 +59,7 @@ StartState read_bed_file(const std::string& path, const std::vector<Species>& sp
       throw ConfigError(e.what());  // bad input: exit code 2 like a bad config
     }
     st.has_data = true;
+    st.file = path;
     if (st.data.atom_types > static_cast<int>(species.size()))
       throw ConfigError(path + ": the bed has " + std::to_string(st.data.atom_types) +
                         " atom types but only " + std::to_string(species.size()) +
@@ -100,9 +96,66 @@ StartState read_run_start(RunConfig& cfg, const std::string& resume_dir, MPI_Com
   } else {
     st.r_max = st.r_min = cfg.species[cfg.generate->species].radius;
   }
-  if (!st.checkpoint.empty()) adopt_box(cfg, st.restart.box_lo, st.restart.box_hi);
-  if (st.has_data) adopt_box(cfg, st.data.lo, st.data.hi);
+  adopt_bed_geometry(cfg, st);
   return st;
+}
+
+void adopt_bed_geometry(RunConfig& cfg, StartState& st) {
+  BedGeometry& g = st.geometry;
+  if (st.checkpoint.empty() && !st.has_data) return;
+  g.source = st.file.empty() ? st.checkpoint : st.file;
+  g.lo = st.checkpoint.empty() ? st.data.lo : st.restart.box_lo;
+  g.hi = st.checkpoint.empty() ? st.data.hi : st.restart.box_hi;
+  Domain& d = cfg.sim.domain;
+  const char* keys[3] = {"length", "width", "height"};
+  for (int a = 0; a < 3; ++a) {
+    const double tol = 1e-9 * std::max(std::abs(g.hi[a] - g.lo[a]), 1e-300);
+    if (!cfg.box_given[a]) {
+      d.lo[a] = g.lo[a], d.hi[a] = g.hi[a];
+      g.box_taken[a] = true;
+    } else if (std::abs(d.lo[a] - g.lo[a]) > tol || std::abs(d.hi[a] - g.hi[a]) > tol) {
+      std::ostringstream o;
+      o.precision(6);
+      o << keys[a] << " [" << d.lo[a] << ", " << d.hi[a] << "] m (the bed's [" << g.lo[a] << ", " << g.hi[a]
+        << "] m)";
+      g.differs.push_back(o.str());
+    }
+  }
+  if (!st.checkpoint.empty()) {
+    g.frozen = 0;
+    for (std::uint8_t f : st.restart.flags) g.frozen += (f & kFrozen) ? 1 : 0;
+    const std::optional<ChannelShape> shape = channel_shape_of_echo(st.meta.config_text);
+    if (shape && !cfg.shape_given) {  // the bed's channel: its periodic axes and walls
+      d.periodic = shape->periodic;
+      cfg.sim.walls = shape->walls;
+      g.shape_taken = true;
+    }
+  }
+}
+
+std::string describe_bed_geometry(const RunConfig& cfg, const BedGeometry& g) {
+  const Domain& d = cfg.sim.domain;
+  const double R = cfg.species.front().radius;
+  std::ostringstream o;
+  o.precision(4);
+  o << d.length(0) << " x " << d.length(1) << " x " << d.length(2) << " m (" << std::llround(d.length(0) / R)
+    << " R x " << std::llround(d.length(1) / R) << " R x " << std::llround(d.length(2) / R) << " R), box ";
+  const bool all = g.box_taken[0] && g.box_taken[1] && g.box_taken[2];
+  o << (all                                                  ? "from the bed"
+        : g.box_taken[0] || g.box_taken[1] || g.box_taken[2] ? "partly from the config"
+                                                             : "from the config");
+  o << "; periodic";
+  bool any = false;
+  for (int a = 0; a < 3; ++a)
+    if (d.periodic[a]) o << " " << char('x' + a), any = true;
+  if (!any) o << " none";
+  o << ", walls";
+  for (const std::string& w : cfg.sim.walls) o << " " << w;
+  if (cfg.sim.walls.empty()) o << " none";
+  o << (g.shape_taken ? " (the bed's)" : " (the config's)");
+  if (g.frozen >= 0) o << "; floor raft: " << g.frozen << " frozen grains (the bed's)";
+  o << "; from " << g.source;
+  return o.str();
 }
 
 void place_run_start(Simulation& sim, const DomainExchange& ex, const StartState& st, const RunConfig& cfg) {
