@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/collective_error.h"
+
 namespace sid {
 
 namespace {
@@ -35,7 +37,7 @@ std::vector<VoronoiParticle> gather_ghosts(std::span<const VoronoiParticle> owne
     total += counts[r];
   }
   if (total > std::numeric_limits<int>::max())
-    throw std::runtime_error("voronoi: ghost exchange above 2 GiB; use fewer ranks or a smaller ghost width");
+    throw CollectiveError("voronoi: ghost exchange above 2 GiB; use fewer ranks or a smaller ghost width");
   std::vector<PackedGhost> recv(total / sizeof(PackedGhost));
   MPI_Allgatherv(send.data(), bytes, MPI_BYTE, recv.data(), counts.data(), displs.data(), MPI_BYTE, comm);
   std::vector<VoronoiParticle> ghosts;
@@ -67,7 +69,7 @@ ParallelVoronoi parallel_voronoi_packing(std::span<const VoronoiParticle> owned,
   MPI_Allreduce(MPI_IN_PLACE, mx, 2, MPI_DOUBLE, MPI_MAX, comm);
   long long n_all = static_cast<long long>(owned.size());
   MPI_Allreduce(MPI_IN_PLACE, &n_all, 1, MPI_LONG_LONG, MPI_SUM, comm);
-  if (n_all == 0 || !(mx[0] > 0)) throw std::runtime_error("voronoi: no particles (or no positive radius)");
+  if (n_all == 0 || !(mx[0] > 0)) throw CollectiveError("voronoi: no particles (or no positive radius)");
   std::vector<double> windows(2 * size);
   MPI_Allgather(win, 2, MPI_DOUBLE, windows.data(), 2, MPI_DOUBLE, comm);
 
@@ -91,14 +93,14 @@ ParallelVoronoi parallel_voronoi_packing(std::span<const VoronoiParticle> owned,
     MPI_Allreduce(MPI_IN_PLACE, bad, 3, MPI_LONG_LONG, MPI_SUM, comm);
     out.empty_cells = bad[2];
     if (bad[1] > 0)
-      throw std::runtime_error("voronoi: " + std::to_string(bad[1]) +
-                               " particle centres lie outside the box (below the floor or past an end wall)");
+      throw CollectiveError("voronoi: " + std::to_string(bad[1]) +
+                            " particle centres lie outside the box (below the floor or past an end wall)");
     if (bad[0] == 0) break;
     // A ghost window as long as the domain holds every particle: no cell can fail past that.
     if (G > 2.0 * d.length(0)) throw std::logic_error("voronoi: inexact cells with every particle present");
     if (o.max_ghost_width > 0 && G >= o.max_ghost_width)
-      throw std::runtime_error("voronoi: " + std::to_string(bad[0]) + " cells not exact at ghost width " +
-                               std::to_string(G) + " m (max_ghost_width)");
+      throw CollectiveError("voronoi: " + std::to_string(bad[0]) + " cells not exact at ghost width " +
+                            std::to_string(G) + " m (max_ghost_width)");
     G = o.max_ghost_width > 0 ? std::min(2.0 * G, o.max_ghost_width) : 2.0 * G;
   }
   out.ghost_width = G;

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/command_errors.h"
 #include "app/measure_command.h"
 #include "app/packing_command.h"
 #include "app/predict_command.h"
@@ -63,7 +64,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    rc = app.exit(e);  // prints the message; 0 for --help and --version
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    rc = rank == 0 ? app.exit(e) : e.get_exit_code();  // rank 0 prints the message; 0 for --help, --version
     MPI_Finalize();
     return rc == 0 ? 0 : 2;  // a bad command line is bad input, like a bad config (README exit codes)
   }
@@ -72,16 +75,18 @@ int main(int argc, char** argv) {
   } else if (*prepare) {
     rc = sid::prepare_command(pp, MPI_COMM_WORLD);
   } else if (*measure) {
-    rc = sid::measure_command(mo);
+    rc = sid::on_rank_zero(MPI_COMM_WORLD, [&] { return sid::measure_command(mo); });
   } else if (*packing) {
     rc = sid::packing_command(pko);
   } else if (*predict) {
-    rc = sid::predict_command(po);
+    rc = sid::on_rank_zero(MPI_COMM_WORLD, [&] { return sid::predict_command(po); });
   } else if (*exp) {
     rc = sid::run_command(eo, MPI_COMM_WORLD);
   } else if (*run) {
     if (ro.config.empty() == ro.resume.empty()) {
-      std::cerr << "sid run: give either a configuration file or --resume DIR\n";
+      int rank = 0;
+      MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+      if (rank == 0) std::cerr << "sid run: give either a configuration file or --resume DIR\n";
       rc = 2;
     } else {
       rc = sid::run_command(ro, MPI_COMM_WORLD);

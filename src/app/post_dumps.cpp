@@ -2,11 +2,13 @@
 
 #include <stdexcept>
 
+#include "io/config.h"
+
 namespace sid {
 
 PostDumps::PostDumps(std::filesystem::path dir, std::uint64_t every, PostAxes axes, Communicator& comm)
     : dir_(std::move(dir)), every_(every), axes_(axes), comm_(comm) {
-  if (every_ == 0) throw std::invalid_argument("[post] every must be > 0");
+  if (every_ == 0) throw ConfigError("[post] every must be > 0");
 }
 
 void PostDumps::schedule(Simulation& sim, Runner& runner, ImpactStage* impact) {
@@ -49,7 +51,7 @@ void PostDumps::write(const Simulation& sim, const StepContacts& contacts) {
 std::uint64_t post_dump_every(const PostSettings& p, const ImpactStage* impact) {
   if (p.every > 0) return p.every;
   const std::uint64_t e = impact ? impact->sensor_every() : 0;
-  if (e == 0) throw std::invalid_argument("[post] every: give it (no sensor grid to take it from)");
+  if (e == 0) throw ConfigError("[post] every: give it (no sensor grid to take it from)");
   return e;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "engine/collective_error.h"
 #include "sensors/bed_measurements.h"
 
 namespace sid {
@@ -58,7 +59,7 @@ bool FillStage::done(Simulation& sim) {
   const bool arrived = static_cast<double>(steps_) * plan_.dt >= (v_arrive_ - plan_.speed) / g;
   if (arrived && n_fast * 100 <= gs.free) return true;
   if (steps_ >= plan_.max_steps)
-    throw std::runtime_error(
+    throw CollectiveError(
         "the fill did not land within [prepare] max_steps = " + std::to_string(plan_.max_steps) + " steps");
   return false;
 }
@@ -99,7 +100,7 @@ bool SettleStage::done(Simulation& sim) {
         plan_.ke_tol, gs.unbalanced, plan_.unbalanced_tol, settled ? "  settled" : "");
   if (settled) return true;
   if (steps_ >= plan_.max_steps)
-    throw std::runtime_error(
+    throw CollectiveError(
         "the bed did not settle within [prepare] max_steps = " + std::to_string(plan_.max_steps) +
         " steps (last max |v| " + std::to_string(gs.max_speed) + " m/s)");
   // Zeroing while the bed still sinks as a whole would freeze it in mid-compaction: wait for it.
