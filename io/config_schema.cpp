@@ -74,9 +74,9 @@ std::vector<SchemaEntry> experiment_schema() {
 const std::vector<SchemaEntry>& config_schema() {
   static const std::vector<SchemaEntry> s = [] {
     std::vector<SchemaEntry> all = {
-        {"domain", "length", "float", "m", "from the data file", "box extent along x (channel length)"},
-        {"domain", "width", "float", "m", "from the data file", "box extent along y (channel width)"},
-        {"domain", "height", "float", "m", "from the data file",
+        {"domain", "length", "float", "m", "from the bed file", "box extent along x (channel length)"},
+        {"domain", "width", "float", "m", "from the bed file", "box extent along y (channel width)"},
+        {"domain", "height", "float", "m", "from the bed file",
          "box extent along z; the top is a free surface"},
         {"domain", "origin", "float[3]", "m", "[0, 0, 0] or the data file's lower corner",
          "lower box corner"},
@@ -84,7 +84,8 @@ const std::vector<SchemaEntry>& config_schema() {
         {"domain", "periodic_x", "bool", "-", "false", "periodic length (x); needs no x walls"},
         {"domain", "periodic_z", "bool", "-", "false", "periodic height (z); needs no z walls"},
         {"domain", "walls", "string[]", "-", "[\"xlo\", \"xhi\", \"zlo\"]",
-         "plane walls on box faces (xlo xhi ylo yhi zlo zhi), made of the wall species"},
+         "plane walls on box faces (xlo xhi ylo yhi zlo zhi), made of the wall species; a checkpointed bed "
+         "brings its walls and periodic axes unless [domain] gives periodic_* or walls"},
         {"domain", "wall_species", "string", "-", "the first species", "material of the walls"},
         {"domain", "gravity", "float[3] or float", "m/s^2", "[0, 0, -1.625]",
          "gravitational acceleration vector; a single number g means [0, 0, -g]"},
@@ -144,8 +145,10 @@ const std::vector<SchemaEntry>& config_schema() {
         {"run", "checkpoint_keep", "integer", "-", "2", "number of newest checkpoints kept"},
         {"prepare", "preset", "string", "-", "medium",
          "loose | medium | compact: the fill recipe (Voronoi phi0 ~ 55 / 59 / 62 % for the base material)"},
-        {"prepare", "size_in_radii", "float[3]", "R", "[1600, 16, 160]",
-         "channel length, width, bed height in radii of the first species (or give [domain] sizes in m)"},
+        {"prepare", "size_in_radii", "float[3]", "R", "[1600, 16, 160] (with from: the bed's box)",
+         "channel length, width, bed height in radii of the first species (or give [domain] sizes in m); "
+         "with "
+         "from, a size that is not the bed's is refused (a new channel)"},
         {"prepare", "fractions", "float[]", "-", "[1, 0, ...]",
          "number fraction of each [[species]] in the fill (bi-/tri-disperse mixtures)"},
         {"prepare", "fill_friction", "float", "-", per_preset(&FillRecipe::friction),
@@ -176,7 +179,9 @@ const std::vector<SchemaEntry>& config_schema() {
         {"prepare", "floor_raft", "float", "m", "1.6 R",
          "grains with centres below floor + this are frozen: the rough floor of the piston runs"},
         {"prepare", "from", "string", "-", "none",
-         "an existing bed (data file, dump or sid checkpoint): skip the fill, apply this material, resettle"},
+         "an existing bed (data file, dump or sid checkpoint): skip the fill, apply this material, resettle "
+         "in "
+         "the bed's channel (box; a checkpoint's walls, periodicity and floor raft) with frictionless walls"},
         {"prepare", "shave", "bool", "-", "true (false with from)",
          "delete grains above the target height after the fill"},
         {"generate", "pattern", "string", "-", "random",

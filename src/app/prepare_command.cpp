@@ -125,6 +125,9 @@ int prepare_command(const PrepareOptions& opt, MPI_Comm comm) {
     auto log_row = [&log](const char* stage, const GlobalSettle& gs) { log(stage, gs); };
     FillStage fill(plan, lat.column_top, d.lo[2], final_mt, P.shave, cm, log_row, quiet);
     SettleStage settle(plan, cm, log_row, quiet);
+    // A swapped bed relaxes with frictionless walls: their friction locks the stiffened bed's expansion
+    // (measured in docs/preparation.md); the walls get it back, at rest, once the bed has settled.
+    if (!P.from.empty()) settle.use_materials(final_mt.with_frictionless_walls(), final_mt);
     Runner runner(sim, cm, RunnerOptions{quiet, cfg.progress_seconds});
     if (P.from.empty()) runner.add_stage(fill);
     runner.add_stage(settle);

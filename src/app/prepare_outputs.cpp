@@ -109,13 +109,15 @@ void measure_overlaps(const fs::path& dir, const RunConfig& cfg, const PreparePl
   cm.sum(ob.sum);
   cm.sum(ob.count);
   cm.sum(ob.stress_zz);
+  cm.sum(ob.stress_xx);
+  cm.sum(ob.stress_zz_whole);
   if (cm.rank() != 0) return;
   const double phi = j["phi0"].get<double>();
   const Species& s0 = cfg.species.front();
   std::ofstream of(dir / "overlap_vs_depth.csv");
   of.precision(8);
   of << "depth_lo_m,depth_hi_m,depth_mid_over_R,pairs,mean_overlap_m,mean_overlap_over_R,theory_overlap_m,"
-        "sigma_zz_Pa,overburden_Pa\n";
+        "sigma_zz_Pa,overburden_Pa,sigma_xx_Pa,sigma_zz_whole_length_Pa\n";
   nlohmann::json rows = nlohmann::json::array();
   for (int k = 0; k < nbins; ++k) {
     if (ob.count[k] == 0) continue;
@@ -125,8 +127,10 @@ void measure_overlaps(const fs::path& dir, const RunConfig& cfg, const PreparePl
     const double mean = ob.sum[k] / ob.count[k];
     const double szz = ob.stress_zz[k] / ((mx_hi - mx_lo) * d.length(1) * bin);
     const double over = s0.density * plan.gravity * phi * mid;
+    const double sxx = ob.stress_xx[k] / ((mx_hi - mx_lo) * d.length(1) * bin);
+    const double szz_all = ob.stress_zz_whole[k] / (d.length(0) * d.length(1) * bin);
     of << k * bin << "," << (k + 1) * bin << "," << mid / base_r << "," << ob.count[k] << "," << mean << ","
-       << mean / base_r << "," << th << "," << szz << "," << over << "\n";
+       << mean / base_r << "," << th << "," << szz << "," << over << "," << sxx << "," << szz_all << "\n";
     rows.push_back({{"depth_over_R", mid / base_r},
                     {"mean_overlap_m", mean},
                     {"theory_m", th},

@@ -73,6 +73,16 @@ void FillStage::leave(Simulation& sim) {
                 static_cast<unsigned long long>(steps_), static_cast<long long>(gone), plan_.shave_z);
 }
 
+void SettleStage::enter(Simulation& sim) {
+  sim.set_viscous(plan_.gamma);
+  if (materials_) sim.set_materials(materials_->first);
+}
+
+void SettleStage::leave(Simulation& sim) {
+  sim.set_viscous(0.0);
+  if (materials_) sim.set_materials(materials_->second);
+}
+
 double SettleStage::steps_left(std::uint64_t in_block) const {
   const double expected = static_cast<double>(plan_.zero_every) * std::max(3, intervals_ + 1);
   return expected - static_cast<double>(steps_ + in_block);

@@ -3,7 +3,9 @@
 // interval until the bed is still and in static balance). docs/preparation.md gives the criteria.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "channel/prepare_plan.h"
 #include "decomposition/communicator.h"
@@ -53,12 +55,17 @@ class SettleStage : public Stage {
  public:
   SettleStage(const PreparePlan& plan, Communicator& comm, SettleLog log, bool quiet)
       : plan_(plan), comm_(comm), log_(std::move(log)), quiet_(quiet) {}
+  // A material for the settle only (`during`), replaced by `after` when the bed has settled (a resettle:
+  // frictionless walls while the swapped bed relaxes, docs/preparation.md).
+  void use_materials(MaterialTable during, MaterialTable after) {
+    materials_ = {std::move(during), std::move(after)};
+  }
   std::string name() const override { return "settle"; }
-  void enter(Simulation& sim) override { sim.set_viscous(plan_.gamma); }
-  void resume(Simulation& sim) override { sim.set_viscous(plan_.gamma); }
+  void enter(Simulation& sim) override;
+  void resume(Simulation& sim) override { enter(sim); }
   std::uint64_t block_steps(const Simulation&) const override { return plan_.zero_every; }
   bool done(Simulation& sim) override;
-  void leave(Simulation& sim) override { sim.set_viscous(0.0); }
+  void leave(Simulation& sim) override;
   double steps_left(std::uint64_t in_block) const override;
   nlohmann::json state() const override { return {{"settle_steps", steps_}, {"intervals", intervals_}}; }
   void restore(const nlohmann::json& j) override;
@@ -74,6 +81,7 @@ class SettleStage : public Stage {
   std::uint64_t steps_ = 0;
   int intervals_ = 0;
   GlobalSettle last_;
+  std::optional<std::pair<MaterialTable, MaterialTable>> materials_;
 };
 
 // The rough floor: free grains below floor_z + plan.raft are frozen at rest (the piston runs' floor raft);

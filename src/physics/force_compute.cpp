@@ -227,7 +227,7 @@ void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, 
       }
       s.wall_touch[i] |= bit;
       if (wall_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], wall.point, wall.normal,
-                             Vec3::Zero(), mt.pair(s.species[i], wall.species), dt,
+                             Vec3::Zero(), mt.wall(s.species[i], wall.species), dt,
                              s.wall_history[i * nw + q], out, update)) {
         s.f[i] += out.force_i;
         s.t[i] += out.torque_i;

@@ -14,6 +14,8 @@ OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double
   o.sum.assign(bins, 0.0);
   o.count.assign(bins, 0.0);
   o.stress_zz.assign(bins, 0.0);
+  o.stress_xx.assign(bins, 0.0);
+  o.stress_zz_whole.assign(bins, 0.0);
   o.x_lo = x_lo;
   o.x_hi = x_hi;
   const ParticleStore& s = sim.store();
@@ -44,11 +46,13 @@ OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double
     const std::size_t lo = s.id[i] < s.id[j] ? i : j;
     if (lo >= s.n_owned() || (s.frozen(i) && s.frozen(j))) continue;
     const Vec3 pi = image_position(s, i, d), pj = image_position(s, j, d);
-    const double xm = 0.5 * (pi[0] + pj[0]);
-    if (xm < x_lo || xm >= x_hi) continue;
     const int kb = static_cast<int>(std::floor((surface - 0.5 * (pi[2] + pj[2])) / bin));
     if (kb < 0 || kb >= bins) continue;
+    o.stress_zz_whole[kb] += c.force_i[2] * (pi[2] - pj[2]);
+    const double xm = 0.5 * (pi[0] + pj[0]);
+    if (xm < x_lo || xm >= x_hi) continue;
     o.stress_zz[kb] += c.force_i[2] * (pi[2] - pj[2]);
+    o.stress_xx[kb] += c.force_i[0] * (pi[0] - pj[0]);
   }
   return o;
 }

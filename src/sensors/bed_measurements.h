@@ -14,6 +14,8 @@ struct OverlapBins {
   // Vertical normal stress carried by the grain contacts with midpoints in the bin and in [x_lo, x_hi]:
   // sum f_z l_z over those contacts (N m, Love-Weber); divide by the bin volume for sigma_zz (Pa).
   std::vector<double> stress_zz;
+  std::vector<double> stress_xx;        // the same sum of f_x l_x: the lateral stress the bed locks in
+  std::vector<double> stress_zz_whole;  // sum f_z l_z over the whole channel length (end walls included)
   double x_lo = 0, x_hi = 0;
 };
 
