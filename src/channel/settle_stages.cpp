@@ -78,6 +78,11 @@ void SettleStage::enter(Simulation& sim) {
   if (materials_) sim.set_materials(materials_->first);
 }
 
+void SettleStage::resume(Simulation& sim) {
+  sim.set_viscous(plan_.gamma);
+  if (materials_) sim.resume_materials(materials_->first);  // the checkpoint's forces are of this material
+}
+
 void SettleStage::leave(Simulation& sim) {
   sim.set_viscous(0.0);
   if (materials_) sim.set_materials(materials_->second);

@@ -62,7 +62,7 @@ class SettleStage : public Stage {
   }
   std::string name() const override { return "settle"; }
   void enter(Simulation& sim) override;
-  void resume(Simulation& sim) override { enter(sim); }
+  void resume(Simulation& sim) override;
   std::uint64_t block_steps(const Simulation&) const override { return plan_.zero_every; }
   bool done(Simulation& sim) override;
   void leave(Simulation& sim) override;

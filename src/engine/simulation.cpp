@@ -82,6 +82,12 @@ void Simulation::set_materials(MaterialTable mt) {
   ready_ = false;
 }
 
+void Simulation::resume_materials(MaterialTable mt) {
+  if (mt.species_count() != materials_.species_count())
+    throw std::invalid_argument("a material swap must keep the number of species");
+  materials_ = std::move(mt);
+}
+
 void Simulation::set_timestep(double dt) {
   if (!(dt > 0)) throw std::invalid_argument("time step must be positive");
   settings_.dt = dt;

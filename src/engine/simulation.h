@@ -132,6 +132,9 @@ class Simulation {
   // Stage changes between runs (channel preparation, material swaps). Contact histories are kept, as
   // LIGGGHTS keeps them when fix property/global is replaced; forces are recomputed at the next step.
   void set_materials(MaterialTable mt);
+  // The material a resumed stage ran with: the restored forces already follow it, so nothing is recomputed
+  // (a resumed run stays bit for bit the uninterrupted one).
+  void resume_materials(MaterialTable mt);
   void set_gravity(const Vec3& g) { settings_.gravity = g; }
   void set_timestep(double dt);
   void set_viscous(double gamma) { settings_.viscous = gamma; }

@@ -183,6 +183,28 @@ elif MODE == "signal":
     if open("straight/bed.dump").read() != open("stopped/bed.dump").read():
         sys.exit("FAIL: the resumed preparation ended in another bed")
     print(f"ok: resumed twice, bed identical to the uninterrupted one ({ref['grains']} grains, phi0 {ref['phi0']:.4f})")
+    # A resettle (frictionless walls while it settles) stopped by SIGUSR1 in its settle resumes bit for bit too.
+    swap = (f'[[species]]\nname = "stiff"\nyoungs_modulus = 5e7\n[prepare]\nfrom = "{os.path.abspath("straight")}'
+            '/bed.h5"\nsettle_unbalanced = 0.002\n[run]\nprogress_seconds = 30\n')
+    for name in ("swap_straight", "swap_stopped"):
+        shutil.rmtree(name, ignore_errors=True)
+        open(f"{name}.toml", "w").write(swap)
+    run(["prepare", "swap_straight.toml", "-q"])
+    p = subprocess.Popen([SID, "prepare", "swap_stopped.toml", "-q"], env=ENV, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    t0, log = time.time(), "swap_stopped/prepare_log.csv"
+    while time.time() - t0 < 120 and p.poll() is None:
+        if os.path.exists(log) and len([r for r in open(log).read().split("\n")[1:] if r]) >= 1:
+            break
+        time.sleep(0.05)
+    os.kill(p.pid, signal.SIGUSR1)
+    out, err = p.communicate(timeout=120)
+    if p.returncode != 75:
+        sys.exit(f"FAIL: SIGUSR1 in the resettle -> rc {p.returncode}\n{out}\n{err}")
+    run(["prepare", "swap_stopped.toml", "-q", "--resume"])
+    if open("swap_straight/bed.dump").read() != open("swap_stopped/bed.dump").read():
+        sys.exit("FAIL: the resumed resettle ended in another bed")
+    print("ok: a resettle stopped in its settle resumed to the uninterrupted bed")
     print("PASS")
 else:
     sys.exit("unknown mode " + MODE)
