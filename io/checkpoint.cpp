@@ -16,7 +16,8 @@ namespace sid {
 namespace {
 
 // 2: pair keys are ids alone (1 also stored a periodic image code, which is ignored), mover touch flags.
-constexpr int kFormatVersion = 2;
+// 3: the metadata attributes again as a checksummed dataset (`metadata`), compared on read.
+constexpr int kFormatVersion = 3;
 constexpr int kOldestReadable = 1;
 constexpr const char* kFormat = "sid-checkpoint";
 
@@ -194,6 +195,33 @@ struct Silence {  // HDF5 prints its error stack by default; our messages say wh
   ~Silence() { H5Eset_auto2(H5E_DEFAULT, f, data); }
 };
 
+// The attributes a resume trusts (counts, box, step, time, counters, configuration, RNG) as one text, hex
+// floats for exactness. Stored again as a Fletcher32 dataset: an attribute edited by hand, or flipped on
+// disk, no longer matches it.
+struct MetaScalars {
+  std::uint64_t particles = 0, pairs = 0, movers = 0, extra_bytes = 0;
+  int walls = 0;
+  Vec3 box_lo, box_hi;
+  std::uint64_t step = 0;
+  double time = 0;
+  std::uint64_t rebuilds = 0, lost = 0, movers_removed = 0, stale_springs = 0;
+  std::string config, rng;
+};
+
+std::string metadata_record(const MetaScalars& m) {
+  char buf[512];
+  auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  std::snprintf(
+      buf, sizeof buf,
+      "particles %llu\npairs %llu\nmover_contacts %llu\nextra_bytes %llu\nwalls %d\nbox_lo %a %a %a\n"
+      "box_hi %a %a %a\nstep %llu\ntime %a\nrebuilds %llu\nlost %llu\nmovers_removed %llu\n"
+      "stale_springs %llu\n",
+      u(m.particles), u(m.pairs), u(m.movers), u(m.extra_bytes), m.walls, m.box_lo.x(), m.box_lo.y(),
+      m.box_lo.z(), m.box_hi.x(), m.box_hi.y(), m.box_hi.z(), u(m.step), m.time, u(m.rebuilds), u(m.lost),
+      u(m.movers_removed), u(m.stale_springs));
+  return std::string(buf) + "rng_state " + m.rng + "\nconfig\n" + m.config;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const RestartState& st, const CheckpointMeta& meta,
@@ -260,16 +288,26 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     string_attr(f, "format", kFormat);
     attr(f, "format_version", H5T_NATIVE_INT, kFormatVersion);
     string_attr(f, "sid_version", "0.1.0");
-    attr(f, "particles", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
-    attr(f, "walls", H5T_NATIVE_INT, st.n_walls);
-    vec_attr(f, "box_lo", st.box_lo);
-    vec_attr(f, "box_hi", st.box_hi);
-    attr(f, "step", H5T_NATIVE_UINT64, st.step);
-    attr(f, "time", H5T_NATIVE_DOUBLE, st.time);
-    attr(f, "rebuilds", H5T_NATIVE_UINT64, st.rebuilds);
-    attr(f, "lost", H5T_NATIVE_UINT64, st.lost);
-    attr(f, "movers_removed", H5T_NATIVE_UINT64, st.movers_removed);
-    attr(f, "stale_springs", H5T_NATIVE_UINT64, st.stale_springs);
+    // Counters that each rank keeps for its own grains are stored as their totals (restore gives them to rank
+    // 0).
+    MetaScalars m;
+    m.particles = total, m.walls = st.n_walls, m.box_lo = st.box_lo, m.box_hi = st.box_hi;
+    m.step = st.step, m.time = st.time, m.rebuilds = st.rebuilds;
+    std::uint64_t sums[5] = {st.lost, st.movers_removed, st.stale_springs, st.pairs.size(), st.movers.size()};
+    MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_UINT64_T, MPI_SUM, comm);
+    m.lost = sums[0], m.movers_removed = sums[1], m.stale_springs = sums[2], m.pairs = sums[3],
+    m.movers = sums[4];
+    m.config = meta.config_text, m.rng = meta.rng_state;
+    attr(f, "particles", H5T_NATIVE_UINT64, m.particles);
+    attr(f, "walls", H5T_NATIVE_INT, m.walls);
+    vec_attr(f, "box_lo", m.box_lo);
+    vec_attr(f, "box_hi", m.box_hi);
+    attr(f, "step", H5T_NATIVE_UINT64, m.step);
+    attr(f, "time", H5T_NATIVE_DOUBLE, m.time);
+    attr(f, "rebuilds", H5T_NATIVE_UINT64, m.rebuilds);
+    attr(f, "lost", H5T_NATIVE_UINT64, m.lost);
+    attr(f, "movers_removed", H5T_NATIVE_UINT64, m.movers_removed);
+    attr(f, "stale_springs", H5T_NATIVE_UINT64, m.stale_springs);
     string_attr(f, "config", meta.config_text);
     string_attr(f, "rng_state", meta.rng_state);
     // The command's state (a runner with its stages: detectors of a sensor grid can be megabytes) as a
@@ -281,6 +319,12 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     MPI_Bcast(extra.data(), static_cast<int>(n_extra), MPI_CHAR, 0, comm);
     attr(f, "extra_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(n_extra));
     write_block(f, "extra", H5T_NATIVE_CHAR, extra.data(), rank == 0 ? n_extra : 0, 1, 0, n_extra);
+    {
+      m.extra_bytes = n_extra;
+      const std::string rec = metadata_record(m);
+      attr(f, "metadata_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(rec.size()));
+      write_block(f, "metadata", H5T_NATIVE_CHAR, rec.data(), rank == 0 ? rec.size() : 0, 1, 0, rec.size());
+    }
     // Everything above is on disk before `complete` exists: a file without it was cut short.
     need(H5Fflush(f, H5F_SCOPE_GLOBAL), "flushing " + tmp);
     attr(f, "complete", H5T_NATIVE_INT, 1);
@@ -375,6 +419,23 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
       const auto h = unflat_h(read_all<double>(p, "history", H5T_NATIVE_DOUBLE, nm, 6, path));
       for (std::size_t k = 0; k < nm; ++k)
         st.movers.push_back(PairRecord{{lo[k], hi[k]}, h[k], touched[k] != 0});
+    }
+    if (version >= 3) {
+      const std::string config = read_string_attr(f, "config", path),
+                        rng = read_string_attr(f, "rng_state", path);
+      const auto nb = read_attr<std::uint64_t>(f, "metadata_bytes", H5T_NATIVE_UINT64, path);
+      const auto bytes = read_all<char>(f, "metadata", H5T_NATIVE_CHAR, nb, 1, path);
+      MetaScalars m;
+      m.particles = n, m.walls = st.n_walls, m.box_lo = st.box_lo, m.box_hi = st.box_hi, m.step = st.step;
+      m.time = st.time, m.rebuilds = st.rebuilds, m.lost = st.lost, m.movers_removed = st.movers_removed;
+      m.stale_springs = st.stale_springs, m.config = config, m.rng = rng;
+      m.pairs = read_attr<std::uint64_t>(f, "pairs", H5T_NATIVE_UINT64, path);
+      m.movers = read_attr<std::uint64_t>(f, "mover_contacts", H5T_NATIVE_UINT64, path);
+      m.extra_bytes = read_attr<std::uint64_t>(f, "extra_bytes", H5T_NATIVE_UINT64, path);
+      if (metadata_record(m) != std::string(bytes.begin(), bytes.end()))
+        throw CheckpointError(path +
+                              ": refused: its attributes (step, time, counters, configuration) differ "
+                              "from their checksummed copy: the file was edited or damaged");
     }
     if (meta) {
       meta->config_text = read_string_attr(f, "config", path);

@@ -3,7 +3,9 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
+#include "app/campaign_command.h"
 #include "app/command_errors.h"
 #include "app/measure_command.h"
 #include "app/packing_command.h"
@@ -13,6 +15,8 @@
 #include "io/config_schema.h"
 
 int main(int argc, char** argv) {
+  // The campaign manager starts MPI jobs and is none itself (app/campaign_command.h).
+  if (argc > 1 && std::string(argv[1]) == "campaign") return sid::campaign_main(argc - 1, argv + 1);
   MPI_Init(&argc, &argv);
   CLI::App app{"sid: MPI-parallel soft-sphere DEM for granular solitary waves and surface dilation"};
   app.require_subcommand(1);
@@ -28,6 +32,12 @@ int main(int argc, char** argv) {
                   "total number of steps (overrides [run] steps; extends a resumed run)");
   run->add_option("-o,--output", ro.output_dir, "run directory (default: ./<config name>)");
   run->add_flag("-q,--quiet", ro.quiet, "no progress lines");
+  run->add_flag("--overwrite", ro.overwrite,
+                "replace an earlier run's files in the run directory (else a run there is refused)")
+      ->excludes("--resume");
+  run->add_flag("--accept-changes", ro.accept_changes,
+                "with --resume: apply the changes made to RUN/config.toml since its checkpoint (recorded in "
+                "summary.json); without it they are refused");
 
   CLI::App* schema =
       app.add_subcommand("schema", "print every configuration key with unit, default and meaning");
@@ -59,6 +69,10 @@ int main(int argc, char** argv) {
 
   sid::MeasureOptions mo;
   CLI::App* measure = sid::add_measure_subcommand(app, mo);
+
+  // Listed for --help; `sid campaign ...` is dispatched before MPI_Init above.
+  app.add_subcommand("campaign", "sweeps of impact runs: plan, submit (--local or Slurm), status, collect")
+      ->allow_extras();
 
   int rc = 0;
   try {
