@@ -107,6 +107,8 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     if (!resuming && opt.export_liggghts.empty()) refuse_earlier_run(out, opt.overwrite, comm);
     StopSignalScope stop_signals;  // a SIGTERM / SIGUSR1 / SIGINT becomes a checkpoint at a step boundary
     const StartState start = read_run_start(cfg, resuming ? out.string() : std::string(), comm);
+    if (!quiet && !resuming && !start.geometry.source.empty())
+      std::cout << "sid: the bed's channel: " << describe_bed_geometry(cfg, start.geometry) << "\n";
     const nlohmann::json changes =
         resuming ? check_resume_config(config_path, start, opt.accept_changes) : nlohmann::json::array();
     if (!changes.empty() && root)

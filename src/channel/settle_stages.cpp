@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "engine/collective_error.h"
 #include "sensors/bed_measurements.h"
 
 namespace sid {
@@ -58,7 +59,7 @@ bool FillStage::done(Simulation& sim) {
   const bool arrived = static_cast<double>(steps_) * plan_.dt >= (v_arrive_ - plan_.speed) / g;
   if (arrived && n_fast * 100 <= gs.free) return true;
   if (steps_ >= plan_.max_steps)
-    throw std::runtime_error(
+    throw CollectiveError(
         "the fill did not land within [prepare] max_steps = " + std::to_string(plan_.max_steps) + " steps");
   return false;
 }
@@ -70,6 +71,21 @@ void FillStage::leave(Simulation& sim) {
   if (!quiet_)
     std::printf("sid prepare: landed after %llu steps; shaved %lld grains above %.4g m\n",
                 static_cast<unsigned long long>(steps_), static_cast<long long>(gone), plan_.shave_z);
+}
+
+void SettleStage::enter(Simulation& sim) {
+  sim.set_viscous(plan_.gamma);
+  if (materials_) sim.set_materials(materials_->first);
+}
+
+void SettleStage::resume(Simulation& sim) {
+  sim.set_viscous(plan_.gamma);
+  if (materials_) sim.resume_materials(materials_->first);  // the checkpoint's forces are of this material
+}
+
+void SettleStage::leave(Simulation& sim) {
+  sim.set_viscous(0.0);
+  if (materials_) sim.set_materials(materials_->second);
 }
 
 double SettleStage::steps_left(std::uint64_t in_block) const {
@@ -99,7 +115,7 @@ bool SettleStage::done(Simulation& sim) {
         plan_.ke_tol, gs.unbalanced, plan_.unbalanced_tol, settled ? "  settled" : "");
   if (settled) return true;
   if (steps_ >= plan_.max_steps)
-    throw std::runtime_error(
+    throw CollectiveError(
         "the bed did not settle within [prepare] max_steps = " + std::to_string(plan_.max_steps) +
         " steps (last max |v| " + std::to_string(gs.max_speed) + " m/s)");
   // Zeroing while the bed still sinks as a whole would freeze it in mid-compaction: wait for it.
