@@ -347,6 +347,10 @@ void read_run(const toml::table& root, const std::string& path, const std::files
         r.fail("final_dump", "must be a plain file name");
       c.final_dump = *fd;
     }
+    if (auto v = r.number("max_start_overlap")) {
+      if (!(*v > 0)) r.fail("max_start_overlap", "must be positive (a fraction of the smaller radius)");
+      c.max_start_overlap = *v;
+    }
     if (auto v = r.number("impact_speed")) {
       if (!(*v > 0)) r.fail("impact_speed", "must be positive");
       c.impact_speed = *v;
@@ -763,6 +767,7 @@ std::string config_echo(const RunConfig& c) {
   if (!c.initial.empty()) run.insert("initial", std::filesystem::absolute(c.initial).string());
   // Automatic values are echoed only once they are known (run_command fills them in).
   if (c.impact_speed > 0) run.insert("impact_speed", c.impact_speed);
+  run.insert("max_start_overlap", c.max_start_overlap);
   if (c.thermo_every > 0) run.insert("thermo_every", static_cast<std::int64_t>(c.thermo_every));
   root.insert("run", run);
   if (c.generate) {

@@ -127,6 +127,9 @@ const std::vector<SchemaEntry>& config_schema() {
         {"run", "snapshot_every", "integer", "steps", "0 (off)",
          "write an H5MD 1.1 snapshot (parallel HDF5) + XDMF sidecar to snapshots/ every N steps, and at the "
          "end"},
+        {"run", "max_start_overlap", "float", "-", "0.05",
+         "deepest starting grain-grain overlap of a new run, over the smaller radius (above: an error naming "
+         "the pair)"},
         {"run", "impact_speed", "float", "m/s", "max(max |v| after [[set]], sqrt(2 g height))",
          "speed at which the time-step check evaluates the Hertz contact time"},
         {"run", "lost_particles", "string", "-", "error",

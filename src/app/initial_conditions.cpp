@@ -1,7 +1,9 @@
 #include "app/initial_conditions.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "sensors/diagnostics.h"
@@ -51,6 +53,32 @@ std::string check_start_timestep(RunConfig& cfg, const Simulation& sim, Communic
     cfg.impact_speed = speed;
   }
   return check_timestep(cfg, sim.materials(), r_min, speed);
+}
+
+void check_start_overlaps(const RunConfig& cfg, const Simulation& sim, Communicator& comm) {
+  const ParticleStore& s = sim.store();
+  double worst = 0;
+  std::int64_t ids[2] = {0, 0};
+  for (const ContactRecord& c : sim.contacts_now()) {
+    if (c.i < 0 || c.j < 0 || static_cast<std::size_t>(c.j) >= s.size()) continue;  // walls
+    const double f = c.overlap / std::min(s.radius[c.i], s.radius[c.j]);
+    if (f > worst) worst = f, ids[0] = s.id[c.i], ids[1] = s.id[c.j];
+  }
+  const double global = comm.max_all(worst);
+  if (!(global > cfg.max_start_overlap)) return;
+  // The rank holding the worst pair names it (ties: the lowest ids win, the same on every rank count).
+  std::int64_t pair[2] = {worst == global ? std::min(ids[0], ids[1]) : INT64_MAX,
+                          worst == global ? std::max(ids[0], ids[1]) : INT64_MAX};
+  pair[0] = -comm.max_all(static_cast<double>(-pair[0]));
+  pair[1] = -comm.max_all(static_cast<double>(-pair[1]));
+  char msg[400];
+  std::snprintf(
+      msg, sizeof msg,
+      "grains %lld and %lld start overlapping by %.3g of the smaller radius (limit [run] "
+      "max_start_overlap = %g): overlapping grains fly apart at the first step; place them apart, or "
+      "raise max_start_overlap if this is meant",
+      static_cast<long long>(pair[0]), static_cast<long long>(pair[1]), global, cfg.max_start_overlap);
+  throw ConfigError(msg);
 }
 
 }  // namespace sid

@@ -137,18 +137,19 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
                                : cfg.sim.domain.length(0) / cfg.impact->v0 / cfg.sim.dt;
     if (cfg.thermo_every == 0)
       cfg.thermo_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(planned / 100));
+    // A resumed run continues exactly where it stopped; a new run (also one starting from a checkpointed bed,
+    // whose contact histories carry over) begins with the LIGGGHTS setup pass: lists, ghosts, t = 0 forces.
+    if (!resuming) {
+      sim.mark_dirty();
+      sim.setup();
+      check_start_overlaps(cfg, sim, cm);
+    }
     // Past every check of the setup: only now is an earlier run replaced and the directory made.
     if (root && !resuming) {
       clear_earlier_run(out);
       std::ofstream(out / "config.toml") << config_echo(cfg);
     }
     MPI_Barrier(comm);
-    // A resumed run continues exactly where it stopped; a new run (also one starting from a checkpointed bed,
-    // whose contact histories carry over) begins with the LIGGGHTS setup pass: lists, ghosts, t = 0 forces.
-    if (!resuming) {
-      sim.mark_dirty();
-      sim.setup();
-    }
     RunOutputs outputs(out, cfg, sim, *exchange, comm, resuming);
     Runner runner(sim, cm, RunnerOptions{quiet, cfg.progress_seconds});
     const std::unique_ptr<Stage> stage = run_stage(cfg, sim, cm, comm);

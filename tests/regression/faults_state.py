@@ -2,8 +2,10 @@
 """Faults of the state (issue 14, items 3 and 4): NaN never passes silently and periodic wrapping is right
 for any coordinate.
   - nan / inf in a config number, a [[set]] velocity, or a data file: exit 2 naming file, line and key;
-  - two coincident grains inside a bed (1 and 2 ranks): exit 3 naming a particle and "non-finite", no
-    final.dump with nan;
+  - two coincident grains inside a bed (1 and 2 ranks): exit 2 naming the pair and [run] max_start_overlap
+    (a starting overlap above 5 % of the smaller radius is an input error); allowed (max_start_overlap = 3),
+    the contact law has no normal: exit 3 naming a particle and "non-finite", no final.dump with nan;
+  - a pair placed at 50 % overlap (it flew apart at meters per second): exit 2 naming both ids;
   - a grain placed 2 and 3 periods outside the periodic y range runs exactly like the same grain placed
     inside (positions within 1e-12 R after 300 steps of a piston impact, both mod W).
 usage: faults_state.py SID WORKDIR"""
@@ -66,12 +68,20 @@ expect("data file position 1e999", run("bed_inf", base_config(nan_bed, 10)), 2, 
 same = os.path.join(WORK, "coincident.data")
 write_bed(same, lambda a: a[20].__setitem__(slice(4, 7), a[21][4:7]))
 for ranks in (1, 2):
-    p = run(f"coincident_np{ranks}", base_config(same, 50), ranks)
-    expect(f"coincident grains, {ranks} rank(s)", p, 3, "non-finite", "particle ")
+    p = run(f"coincident_start_np{ranks}", base_config(same, 50), ranks)
+    expect(f"coincident grains, {ranks} rank(s)", p, 2, "grains 21 and 22", "max_start_overlap")
+    p = run(f"coincident_np{ranks}", base_config(same, 50, run="max_start_overlap = 3\n"), ranks)
+    expect(f"coincident grains allowed to start, {ranks} rank(s)", p, 3, "non-finite", "particle ")
     fd = os.path.join(WORK, f"coincident_np{ranks}", "final.dump")
     if os.path.exists(fd) and "nan" in open(fd).read():
         print(f"FAIL: a final.dump with nan was written at {ranks} rank(s)")
         ok = False
+
+# A pair at 50 % overlap (their centres 1.5 R apart), alone in the box: it flew apart at meters per second.
+half = os.path.join(WORK, "half.data")
+open(half, "w").write("two grains\n\n2 atoms\n1 atom types\n\n0 0.03 xlo xhi\n0 0.02 ylo yhi\n0 0.03 zlo zhi\n\n"
+                      f"Atoms\n\n1 1 {2 * R!r} 2500 0.01 0.01 0.01\n2 1 {2 * R!r} 2500 {0.01 + 1.5 * R!r} 0.01 0.01\n")
+expect("a pair at 50 % overlap", run("half", base_config(half, 50)), 2, "grains 1 and 2", "0.5 of the smaller")
 
 # 3. A grain several periods outside [0, W) behaves as the same grain inside.
 ref = run("wrap_ref", base_config(BED, 300) + impact_sets((1.0, 0, 0)))
