@@ -107,7 +107,7 @@ TEST(SlabDecomposition, TooManyRanksNamesTheMaximum) {
   EXPECT_NE(msg.find("12 ranks requested"), std::string::npos) << msg;
   EXPECT_NE(msg.find("0.0357 m channel"), std::string::npos) << msg;
   EXPECT_NE(msg.find("0.003125 m (pair cutoff + skin)"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("0.0025 m sensor columns"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("0.0025 m columns (the sensor pitch"), std::string::npos) << msg;
   EXPECT_NE(msg.find("at most 7"), std::string::npos) << msg;
   EXPECT_NE(message_of([&] {
               SlabDecomposition::from_cuts(g, {2, 4, 6, 8, 10, 12, 13});
