@@ -1,26 +1,26 @@
 #!/usr/bin/python3
 """F_m against v0 (issue 11): the wavefront force of the paper's eq. 11/12, F_m,3D = C_1 k (5 m v0^2 / (4 k))^(3/5),
-grows as v0^(6/5); the relation is for the driven (DSW) wavefront, so the speeds are all above the bed's c0
-(~6.4 m/s, eq. 5 at this depth): 10, 20, 40, 80 m/s, a factor 8 (the paper's own sweep spans 1-360 m/s). On one
-medium bed prepared here (LENGTH R x 8 R x HEIGHT R, base grains, lunar g); per run F_m is the authors' measure:
-the mean over sensors of the peak lateral force (sensors.h5 /sensors/peak_force, the first |mean F_x| maximum
-above threshold = the wavefront) over the measurement region (the columns of the c_p fit, 78..158 R from the
-piston, past the blast-loading zone) and over the depth rows below the top one down to the last whole row (the
-top row holds the sparse, lofting surface grains; the bottom row is stretched to the floor and holds the frozen
-raft and the sliding driver, whose force is the floor drive, not the wavefront). Checked against the paper:
+grows as v0^(6/5). The speeds are the paper's velocity sweep (the authors' deck velocitysweep_1mmDiam/in.shock:
+1, 3.16, 5.62, 7.50, 10 m/s, log-spaced; its validity-table rows give c_p 7.06-9.23 m/s at c0 7.35 and F_m 0.18-3.0
+mN, whose own fitted exponent is 1.198). On one medium bed prepared here (LENGTH R x 8 R x HEIGHT R, base grains,
+lunar g); per run F_m is the authors' measure: the mean over sensors of the peak lateral force (sensors.h5
+/sensors/peak_force, the first |mean F_x| maximum above threshold = the wavefront) over the measurement region
+(the middle half of the channel, as the paper) and over the depth rows below the top one down to the last whole
+row (the top row holds the sparse, lofting surface grains; the bottom row is stretched to the floor and holds the
+frozen raft and the sliding driver, whose force is the floor drive, not the wavefront). Checked against the paper:
+  - c_p at least 0.9 c0 at every v0 (the wave runs at about c0 below it, about v0 above: the paper's table);
   - the least-squares exponent of log F_m against log v0 is 6/5 within 0.1 (eq. 11);
   - every F_m lies within the band of eq. 12's C_1 = (7.3 +- 3.2) 1e-3 (sid predict F_m3d at that v0, scaled).
-dt = 0.46 % of tau_c (eq. 8 at each v0; the paper's ratio, below its 1 %); each run ends ([impact] max_time)
-when the driver has crossed the channel plus 10 % (1.1 L / v0): F_m is read as the wave passes.
+dt = 0.46 % of tau_c (eq. 8 at each v0; the paper's ratio, below its 1 %); each run ends ([impact] max_time) when
+the front has crossed the channel with margin (1.3 L / max(v0, c0)): F_m is read as the wave passes.
 
-Measured (2026-12-19, phi0 0.591, c_m 47 m/s, ~4 min on 2 cores): c_p = 9.1, 18.7, 35.8 +- 5.8, 65 +- 18 m/s
-(c_p ~ v0); F_m = 5.27, 24.3, 3.96, 0.40 mN at 10, 20, 40, 80 m/s: exponent -1.38 +- 0.92, C_1 equivalent
-2.0e-3, 4.0e-3, 2.9e-4, 1.3e-5, and at 80 m/s the detector finds a peak in 112/168 sensors: the checks fail.
-Only near the piston (6-46 R, the blast-loading zone) does F_m follow v0^1.21 (87-1022 mN, C_1 ~ 3.3e-2); the
-exponent falls with distance (0.60 at 50-74 R, -1.56 at 78-118 R, -1.20 at 122-158 R): at 40 and 80 m/s
-(~c_m and above) the wave reaching the region is weak and spread, the first peak (F_m) a precursor 0.5-0.6 ms
-ahead of the largest force, and even that (max |F|: 19, 63, 56, 41 mN) falls above 20 m/s. The 200 R x 40 R
-channel does not hold a steady driven front at these speeds; the paper's is 1600 R long.
+Measured (2026-12-18, default 320 R x 8 R x 80 R, 28 826 grains, phi0 0.593, c0 7.24 m/s; ~70 min of runs plus
+~25 min of preparation on 2 busy cores): c_p = 7.22, 8.14, 8.80, 9.22, 10.35 m/s (the paper: 7.06-9.23); F_m =
+0.295, 0.928, 1.86, 2.78, 5.07 mN: exponent 1.192 +- 0.091 (the 6/5 check passes); C_1 equivalent 1.4-1.9e-3,
+below eq. 12's band (4.1-10.5e-3) by 2.2-5x (that check fails; the paper's own fits span 1.7-17.8e-3). The
+exponent holds over the first 60 % of the channel (1.23, 1.17, 1.17 at 6-64, 64-128, 128-192 R) and steepens
+towards the far end (1.47, 1.88), where the slow sub-c0 waves have decayed. On a 200 R x 40 R bed the same sweep
+gives 1.65 +- 0.14 over its middle half (1.21 near the piston): too short and shallow to hold the front.
 usage: fm_v0_sweep.py SID WORKDIR [--length R] [--height R] [--speeds v1,v2,...] [--np P] [--reuse-bed]"""
 import argparse
 import json
@@ -37,8 +37,8 @@ from sidtest import Checks, sid_runner  # noqa: E402
 ap = argparse.ArgumentParser()
 ap.add_argument("sid")
 ap.add_argument("work")
-ap.add_argument("--length", type=int, default=200)
-ap.add_argument("--height", type=int, default=40)
+ap.add_argument("--length", type=int, default=320)
+ap.add_argument("--height", type=int, default=80)
 ap.add_argument("--speeds", default="1,3.16227766,5.62341325,7.49894209,10")
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--until", choices=("front", "driver"), default="front",
@@ -121,7 +121,7 @@ res = [impact(v) for v in SPEEDS]
 json.dump(res, open("fm_v0_sweep.json", "w"), indent=1)
 print(f"rows used: depths {res[0]['depth_R'][0]:.0f}..{res[0]['depth_R'][-1]:.0f} R below the grain line; columns "
       f"{CP_RANGE_R[0]:.0f}..{CP_RANGE_R[1]:.0f} R")
-print(f"bed c0 ~ {c0_bed:.2f} m/s (eq. 5 at this depth); every v0 should be above it (the DSW regime, c_p ~ v0)")
+print(f"bed c0 ~ {c0_bed:.2f} m/s (eq. 5 at this depth)")
 print("   v0 (m/s)  dt (s)     dt/tau_c  t_end (s)  c_p (m/s)       front (m/s)  wall (s)")
 for r in res:
     print(f"   {r['v0']:7.3g}  {r['dt']:.3e}  {100 * r['dt_over_tau_c']:.2f} %  {r['t_end']:.3e}  "
@@ -132,8 +132,9 @@ for r in res:
     print(f"   {r['v0']:7.3g}  {r['F_m']:.4e}  {r['F_m_all_rows']:.4e}  [{lo:.3e}, {hi:.3e}]  "
           f"C_1 = {r['F_m'] / r['F_m3d'] * C1:.2e}  {r['found']}/{r['sensors']}")
     print("            per row: " + " ".join(f"{f:.3e}" for f in r["per_row"]))
-check("every v0 above the bed's c0 (the DSW regime the relation is about)", min(SPEEDS) > c0_bed,
-      f"(c0 {c0_bed:.2f} m/s)")
+for r in res:
+    check(f"v0 = {r['v0']:g}: c_p at least 0.9 c0 (about c0 below it, about v0 above)", r["c_p"] >= 0.9 * c0_bed,
+          f"(c_p {r['c_p']:.2f} m/s, c0 {c0_bed:.2f} m/s)")
 for r in res:
     check(f"v0 = {r['v0']:g}: the detector found the wavefront in most sensors of the region",
           r["found"] >= 0.8 * r["sensors"], f"({r['found']}/{r['sensors']})")
