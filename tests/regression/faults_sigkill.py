@@ -28,11 +28,11 @@ os.makedirs(WORK)
 os.chdir(WORK)
 check = Checks()
 sid = sid_runner(SID)
-STEPS = 4000
+STEPS = 20000  # ~10 s on 2 quiet cores: long enough for every kill to land on a running job
 open("bed.toml", "w").write(f"""[domain]
-length = 0.05
+length = 0.08
 width = 0.03
-height = 0.06
+height = 0.08
 walls = ["xlo", "xhi", "zlo"]
 [[species]]
 name = "base"
@@ -40,14 +40,14 @@ name = "base"
 restitution = 0.8
 [generate]
 pattern = "random"
-count = 1200
+count = 5000
 seed = 11
-region = [0.0, 0.05, 0.0, 0.03, 0.0, 0.035]
+region = [0.0, 0.08, 0.0, 0.03, 0.0, 0.07]
 [run]
 steps = {STEPS}
-thermo_every = 40
-dump_every = 400
-checkpoint_every = 200
+thermo_every = 100
+dump_every = 2000
+checkpoint_every = 1000
 checkpoint_keep = 2
 """)
 MPI = ["mpirun", "--oversubscribe", "-np", "2", SID]
@@ -84,14 +84,9 @@ def newest_checkpoint_step():
 
 
 # Each trigger returns True when the job is to be killed now (polled every millisecond).
-seen_config = [None]
-
-
 def soon_after_start(t):
-    """50 ms after the setup wrote config.toml: stepping, no checkpoint yet."""
-    if seen_config[0] is None and os.path.exists("RUN/config.toml"):
-        seen_config[0] = t
-    return seen_config[0] is not None and t > seen_config[0] + 0.05 and newest_checkpoint_step() < 0
+    """As soon as the setup wrote config.toml: stepping, no checkpoint yet."""
+    return os.path.exists("RUN/config.toml") and newest_checkpoint_step() < 0
 
 
 def during_checkpoint_write(t):
@@ -103,7 +98,7 @@ def during_checkpoint_write(t):
 
 def rows_past_checkpoint(t):
     s = newest_checkpoint_step()
-    return s >= 0 and rows("RUN/thermo.csv") - 1 > (s // 40) + 3  # header + rows 0..s, and some beyond
+    return s >= 0 and rows("RUN/thermo.csv") - 1 > (s // 100) + 3  # header + rows 0..s, and some beyond
 
 
 traj_size = [0]
