@@ -218,7 +218,11 @@ void read_species(const toml::table& root, const std::string& path, RunConfig& c
     r.finish();
     c.species.push_back(s);
   }
-  if (c.species.empty()) c.species.push_back(Species{"base"});
+  if (c.species
+          .empty()) {  // the paper's base grains, said aloud by the commands (a forgotten table is common)
+    c.species.push_back(Species{"base"});
+    c.species_defaulted = true;
+  }
   if (c.species.size() > 3)
     throw ConfigError(path + ": at most 3 [[species]] are supported (got " +
                       std::to_string(c.species.size()) + ")");

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "io/liggghts_dump.h"
 
@@ -37,6 +38,8 @@ DataFile read_liggghts_data(const std::string& path) {
   bool box[3] = {false, false, false};
   std::string section;
   std::unordered_map<std::int64_t, std::size_t> index;
+  std::unordered_set<std::int64_t>
+      has_velocity;  // a second velocity for one atom is a mistake, not an update
   while (std::getline(in, line)) {
     ++ln;
     const std::string s = strip(line);
@@ -90,6 +93,7 @@ DataFile read_liggghts_data(const std::string& path) {
         fail("Velocities line needs 'id vx vy vz wx wy wz'");
       auto it = index.find(id);
       if (it == index.end()) fail("velocity for unknown atom id " + std::to_string(id));
+      if (!has_velocity.insert(id).second) fail("duplicate Velocities id " + std::to_string(id));
       if (!v.allFinite() || !w.allFinite()) fail("velocities must be finite numbers");
       d.atoms[it->second].v = v;
       d.atoms[it->second].w = w;

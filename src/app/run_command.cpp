@@ -101,6 +101,9 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
       throw ConfigError(opt.resume + ": not a sid run directory (no config.toml)");
     RunConfig cfg = load_config(config_path);  // every rank parses the same file and fails the same way
     if (opt.steps >= 0) cfg.steps = static_cast<std::uint64_t>(opt.steps);
+    if (cfg.species_defaulted && root && !resuming)
+      std::cerr << "sid: note: " << config_path << " has no [[species]]: the grains are the paper's base "
+                << "material (R 1.25 mm, E 5 MPa, rho 2500 kg/m^3; `sid schema` lists the defaults)\n";
     const fs::path out = resuming                 ? fs::path(opt.resume)
                          : opt.output_dir.empty() ? fs::path(fs::path(opt.config).stem().string())
                                                   : fs::path(opt.output_dir);

@@ -7,7 +7,8 @@
   - a periodic width below twice the pair cutoff + skin: exit 2 naming [domain] width, the bound and what to
     change (it was exit 1 from the engine); a cubic [generate] spacing below one diameter: exit 2 naming the key,
     refused before a lattice is allocated (spacing = 1e-4 m allocated until bad_alloc); `sid prepare` of a
-    channel lower than 4 R: exit 2 (it shaved every grain and wrote an empty bed.h5).
+    channel lower than 4 R: exit 2 (it shaved every grain and wrote an empty bed.h5); a config without [[species]]
+    runs the paper's base material with a note saying so.
 usage: faults_cli.py SID WORKDIR"""
 import filecmp
 import os
@@ -101,6 +102,11 @@ p = sid("run", "dense.toml", "-q", timeout=60)
 check("a cubic spacing below one diameter: exit 2 naming [generate] spacing, before allocating",
       p.returncode == 2 and "[generate] spacing" in p.stderr and time.time() - t0 < 30,
       f"-> exit {p.returncode} in {time.time() - t0:.1f} s: {p.stderr.strip()[:200]}")
+open("nospecies.toml", "w").write(GAS.format(width=0.03, pattern="random", extra="count = 2\nseed = 1\n")
+                                  .replace('[[species]]\nname = "base"\n', ""))
+p = sid("run", "nospecies.toml", "-q")
+check("a config without [[species]] runs the base material and says so", p.returncode == 0 and
+      "no [[species]]" in p.stderr, f"-> exit {p.returncode}: {p.stderr.strip()[:160]}")
 open("thin.toml", "w").write('[[species]]\nname = "base"\n[prepare]\nsize_in_radii = [40, 8, 0.5]\n')
 p = sid("prepare", "thin.toml", "-q", timeout=60)
 check("sid prepare of a channel 0.5 R high: exit 2 naming size_in_radii (it settled an empty bed)",

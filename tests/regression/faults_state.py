@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Faults of the state (issue 14, items 3 and 4): NaN never passes silently and periodic wrapping is right
 for any coordinate.
-  - nan / inf in a config number, a [[set]] velocity, or a data file: exit 2 naming file, line and key;
+  - nan / inf in a config number, a [[set]] velocity, or a data file: exit 2 naming file, line and key; a data
+    file giving one atom two velocities: exit 2 naming the line and the id;
   - two coincident grains inside a bed (1 and 2 ranks): exit 2 naming the pair and [run] max_start_overlap
     (a starting overlap above 5 % of the smaller radius is an input error); allowed (max_start_overlap = 3),
     the contact law has no normal: exit 3 naming a particle and "non-finite", no final.dump with nan;
@@ -63,6 +64,10 @@ expect("[[set]] velocity inf", run("set_inf", base_config(BED, 10) + "[[set]]\ni
 nan_bed = os.path.join(WORK, "nan_bed.data")
 write_bed(nan_bed, lambda a: a[4].__setitem__(4, "1e999"))
 expect("data file position 1e999", run("bed_inf", base_config(nan_bed, 10)), 2, "nan_bed.data:")
+dup_v = os.path.join(WORK, "dup_velocity.data")
+open(dup_v, "w").write("\n".join(bed_lines()) + "\n\nVelocities\n\n1 0 0 0 0 0 0\n1 0.5 0 0 0 0 0\n")
+expect("a duplicate Velocities id", run("dup_v", base_config(dup_v, 10)), 2, "dup_velocity.data:",
+       "duplicate Velocities id 1")
 
 # 2. Coincident grains: the contact law has no normal; the run must stop and say so.
 same = os.path.join(WORK, "coincident.data")
