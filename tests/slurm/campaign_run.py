@@ -101,11 +101,11 @@ if MODE == "slurm":
           "5 task(s) done or in flight; submitting 0 pour, 0 resettle, 0 impact" in out, out.strip()[:160])
     ok = wait_running(CUT) and wait_running(CANCELLED)
     check(f"{CUT} and {CANCELLED} run under Slurm", ok, f"(records {record(CUT)}, {record(CANCELLED)})")
-    if ok:
+    if ok:  # both signals at once, while both run (on a quiet host a tiny run ends within seconds)
+        sh("scancel", record(CANCELLED)["slurm_job"])  # a user's cancel: SIGTERM to the job, then SIGKILL
         sh("scancel", "--signal=USR1", record(CUT)["slurm_job"])  # to the job's steps, as at the time limit
         check(f"{CUT} checkpoints, exits 75 and its job requeues it: status shows it requeued",
               status_shows(CUT, "requeued"))
-        sh("scancel", record(CANCELLED)["slurm_job"])  # a user's cancel: SIGTERM to the job, then SIGKILL
     check("the Slurm queue drains", drain_queue())
     check(f"the cancelled {CANCELLED} is cut (its checkpoint written on the cancel's SIGTERM)",
           status_shows(CANCELLED, "cut", 5))
