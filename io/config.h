@@ -52,7 +52,7 @@ struct RunConfig {
   std::string final_dump = "final.dump";
   double impact_speed = 0;           // 0 = automatic
   bool species_defaulted = false;    // no [[species]] table: the paper's base material
-  double max_start_overlap = 0.05;   // deepest starting overlap / smaller radius a new run accepts
+  double max_start_overlap = 0.25;   // deepest starting overlap / smaller radius a new run accepts
   std::uint64_t thermo_every = 0;    // 0 = steps / 100
   std::uint64_t dump_every = 0;      // 0 = no trajectory
   std::uint64_t snapshot_every = 0;  // 0 = no H5MD snapshots

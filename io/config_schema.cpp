@@ -127,7 +127,7 @@ const std::vector<SchemaEntry>& config_schema() {
         {"run", "snapshot_every", "integer", "steps", "0 (off)",
          "write an H5MD 1.1 snapshot (parallel HDF5) + XDMF sidecar to snapshots/ every N steps, and at the "
          "end"},
-        {"run", "max_start_overlap", "float", "-", "0.05",
+        {"run", "max_start_overlap", "float", "-", "0.25",
          "deepest starting grain-grain overlap of a new run, over the smaller radius (above: an error naming "
          "the pair)"},
         {"run", "impact_speed", "float", "m/s", "max(max |v| after [[set]], sqrt(2 g height))",

@@ -19,7 +19,7 @@ std::string check_start_timestep(RunConfig& cfg, const Simulation& sim, Communic
 
 // After the setup pass of a new run: the deepest grain-grain overlap as a fraction of the smaller radius.
 // Above [run] max_start_overlap it is a ConfigError naming the pair (ids), the overlap and the key: grains
-// placed into each other fly apart at meters per second. Settled beds start near 1e-3.
+// placed into each other fly apart at meters per second. Settled beds start near 1e-3, impact states below ~0.1.
 void check_start_overlaps(const RunConfig& cfg, const Simulation& sim, Communicator& comm);
 
 }  // namespace sid

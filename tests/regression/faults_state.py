@@ -4,7 +4,7 @@ for any coordinate.
   - nan / inf in a config number, a [[set]] velocity, or a data file: exit 2 naming file, line and key; a data
     file giving one atom two velocities: exit 2 naming the line and the id;
   - two coincident grains inside a bed (1 and 2 ranks): exit 2 naming the pair and [run] max_start_overlap
-    (a starting overlap above 5 % of the smaller radius is an input error); allowed (max_start_overlap = 3),
+    (a starting overlap above 25 % of the smaller radius is an input error); allowed (max_start_overlap = 3),
     the contact law has no normal: exit 3 naming a particle and "non-finite", no final.dump with nan;
   - a pair placed at 50 % overlap (it flew apart at meters per second): exit 2 naming both ids;
   - a grain placed 2 and 3 periods outside the periodic y range runs exactly like the same grain placed
