@@ -52,9 +52,11 @@ namespace {
 
 volatile sig_atomic_t g_child = 0;
 volatile sig_atomic_t g_pending = 0;
+volatile sig_atomic_t g_forwarded = 0;  // the stop signal that was passed on (0: none)
 
 // A stop signal to the task goes to sid, which checkpoints and exits 75 (docs/checkpoints.md).
 void forward(int sig) {
+  g_forwarded = sig;
   if (g_child > 0)
     kill(static_cast<pid_t>(g_child), sig);
   else
@@ -168,6 +170,10 @@ int run_campaign_task(const fs::path& dir, const std::string& id, const std::str
   const int rc = wait_exit_code(pid);
   TaskState s = state_after_exit(rc);
   std::string reason = s == TaskState::kFailed ? failure_reason(t.log, rc) : "";
+  // The stop came before sid had its handlers (killed by the very signal passed on): cut, not failed; with
+  // no checkpoint the next submit starts it again.
+  if (s == TaskState::kFailed && g_forwarded && rc == 128 + g_forwarded)
+    s = TaskState::kCut, reason = "stopped while starting, before its first checkpoint";
   if (s == TaskState::kDone && !t.complete())
     s = TaskState::kFailed, reason = "sid exited 0 but left no summary";
   rec.update({{"state", to_string(s)}, {"exit_code", rc}, {"reason", reason}, {"ended", now_s()}});

@@ -42,7 +42,7 @@ open("bed.toml", "w").write('[domain]\ngravity = 9.81\n[[species]]\nname = "base
                             'size_in_radii = [32, 8, 16]\n[run]\nprogress_seconds = 30\n')
 open("impact.toml", "w").write('[domain]\ngravity = 9.81\n[[species]]\nname = "base"\n[interaction]\n'
                                'restitution = 0.55\n[run]\ntimestep = 1e-6\nprogress_seconds = 0.5\n[impact]\n'
-                               'v0 = 5\nmax_time = 0.05\n')
+                               'v0 = 5\nmax_time = 0.15\n')  # ~10 s a run: long enough to be signalled on a quiet host
 open("tiny.toml", "w").write('[campaign]\nname = "tiny"\nrun = "impact.toml"\nbed = "bed.toml"\nranks = 1\n'
                              'preparation = "resettle"\n[[sweep]]\nproduct = { "impact.v0" = [4, 8] }\n'
                              '[[sweep]]\n[sweep.zip]\n"interaction.friction" = [0.5]\n"impact.v0" = [6]\n')
@@ -114,7 +114,8 @@ if MODE == "slurm":
     check(f"submit again resubmits only {CANCELLED}", "submitting 0 pour, 0 resettle, 1 impact" in out)
     check("the Slurm queue drains again", drain_queue())
 else:
-    p = subprocess.Popen([SID, "campaign", "submit", "tiny.toml", "--local", "-j", "2"], env=ENV,
+    # -j 3: the three runs at once, so both signalled runs are running when SIGTERM comes.
+    p = subprocess.Popen([SID, "campaign", "submit", "tiny.toml", "--local", "-j", "3"], env=ENV,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     ok = wait_running(CUT) and wait_running(CANCELLED)
     check(f"{CUT} and {CANCELLED} run under submit --local", ok, f"(records {record(CUT)}, {record(CANCELLED)})")
