@@ -19,7 +19,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from sidtest import ENV, base_config, impact_sets  # noqa: E402
+from sidtest import ENV, base_config, gas_config, impact_sets  # noqa: E402
 
 SID, WORK = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 BED = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "bed_526.data")
@@ -78,32 +78,18 @@ if proc.returncode == 75:
     p = sid("run", "--resume", "ctrlc", "-q")
     same = p.returncode == 0 and filecmp.cmp("straight/final.dump", "ctrlc/final.dump", shallow=False)
     check("... resumed after SIGINT: bit for bit the straight run", same)
-GAS = """[domain]
-length = 0.03
-width = {width}
-height = 0.03
-walls = ["xlo", "xhi", "zlo"]
-[[species]]
-name = "base"
-[generate]
-pattern = "{pattern}"
-{extra}region = [0.0, 0.03, 0.0, {width}, 0.0, 0.015]
-[run]
-steps = 10
-"""
-open("narrow.toml", "w").write(GAS.format(width=0.003, pattern="random", extra="count = 2\nseed = 1\n"))
+open("narrow.toml", "w").write(gas_config((0.03, 0.003, 0.03), count=2, seed=1, run="steps = 10\n"))
 p = sid("run", "narrow.toml", "-q")
 check("a periodic width below 2 x (cutoff + skin): exit 2 naming the key, the bound and the remedy",
       p.returncode == 2 and "[domain] width" in p.stderr and "0.00625 m" in p.stderr and "lower [run] skin" in
       p.stderr, f"-> exit {p.returncode}: {p.stderr.strip()[:200]}")
-open("dense.toml", "w").write(GAS.format(width=0.03, pattern="cubic", extra="spacing = 1e-4\n"))
+open("dense.toml", "w").write(gas_config(generate='pattern = "cubic"\nspacing = 1e-4\n', run="steps = 10\n"))
 t0 = time.time()
 p = sid("run", "dense.toml", "-q", timeout=60)
 check("a cubic spacing below one diameter: exit 2 naming [generate] spacing, before allocating",
       p.returncode == 2 and "[generate] spacing" in p.stderr and time.time() - t0 < 30,
       f"-> exit {p.returncode} in {time.time() - t0:.1f} s: {p.stderr.strip()[:200]}")
-open("nospecies.toml", "w").write(GAS.format(width=0.03, pattern="random", extra="count = 2\nseed = 1\n")
-                                  .replace('[[species]]\nname = "base"\n', ""))
+open("nospecies.toml", "w").write(gas_config(count=2, seed=1, species="", run="steps = 10\n"))
 p = sid("run", "nospecies.toml", "-q")
 check("a config without [[species]] runs the base material and says so", p.returncode == 0 and
       "no [[species]]" in p.stderr, f"-> exit {p.returncode}: {p.stderr.strip()[:160]}")

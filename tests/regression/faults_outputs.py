@@ -21,7 +21,7 @@ import sys
 import h5py
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from sidtest import Checks, sid_runner  # noqa: E402
+from sidtest import Checks, gas_config, sid_runner  # noqa: E402
 
 SID, WORK = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 shutil.rmtree(WORK, ignore_errors=True)
@@ -30,30 +30,14 @@ os.chdir(WORK)
 check = Checks()
 sid = sid_runner(SID)
 
-GAS = """[domain]
-length = 0.03
-width = 0.03
-height = 0.03
-walls = ["xlo", "xhi", "zlo"]
-[[species]]
-name = "base"
-[interaction]
-restitution = 0.8
-[generate]
-pattern = "random"
-count = 60
-seed = 7
-region = [0.0, 0.03, 0.0, 0.03, 0.0, 0.015]
-[run]
-steps = {steps}
-thermo_every = 50
-dump_every = 100
-checkpoint_every = 100
-checkpoint_keep = {keep}
-{extra}"""
-open("a.toml", "w").write(GAS.format(steps=600, keep=3, extra=""))
-open("b.toml", "w").write(GAS.format(steps=300, keep=3, extra=""))
-open("bad_dt.toml", "w").write(GAS.format(steps=300, keep=3, extra="timestep = 1.0\n"))
+def gas(steps, extra=""):
+    return gas_config(run=f"steps = {steps}\nthermo_every = 50\ndump_every = 100\ncheckpoint_every = 100\n"
+                          f"checkpoint_keep = 3\n{extra}")
+
+
+open("a.toml", "w").write(gas(600))
+open("b.toml", "w").write(gas(300))
+open("bad_dt.toml", "w").write(gas(300, "timestep = 1.0\n"))
 
 
 def digest(d):

@@ -18,7 +18,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from sidtest import ENV, Checks, sid_runner  # noqa: E402
+from sidtest import ENV, Checks, gas_config, sid_runner  # noqa: E402
 
 SID, WORK = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 SEED = int(sys.argv[sys.argv.index("--seed") + 1]) if "--seed" in sys.argv else 20261218
@@ -29,27 +29,9 @@ os.chdir(WORK)
 check = Checks()
 sid = sid_runner(SID)
 STEPS = 20000  # ~10 s on 2 quiet cores: long enough for every kill to land on a running job
-open("bed.toml", "w").write(f"""[domain]
-length = 0.08
-width = 0.03
-height = 0.08
-walls = ["xlo", "xhi", "zlo"]
-[[species]]
-name = "base"
-[interaction]
-restitution = 0.8
-[generate]
-pattern = "random"
-count = 5000
-seed = 11
-region = [0.0, 0.08, 0.0, 0.03, 0.0, 0.07]
-[run]
-steps = {STEPS}
-thermo_every = 100
-dump_every = 2000
-checkpoint_every = 1000
-checkpoint_keep = 2
-""")
+open("bed.toml", "w").write(gas_config((0.08, 0.03, 0.08), count=5000, seed=11, fill_height=0.07,
+                                      run=f"steps = {STEPS}\nthermo_every = 100\ndump_every = 2000\n"
+                                          "checkpoint_every = 1000\ncheckpoint_keep = 2\n"))
 MPI = ["mpirun", "--oversubscribe", "-np", "2", SID]
 t0 = time.time()
 sid("run", "bed.toml", "-o", "ref", "-q", ranks=2)

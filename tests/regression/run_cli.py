@@ -8,6 +8,9 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from sidtest import gas_config  # noqa: E402
+
 SID, WORK = sys.argv[1], sys.argv[2]
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
@@ -28,24 +31,7 @@ def sid(*args, cfg_text=None, name="case.toml"):
     return subprocess.run([SID, *args], cwd=WORK, env=ENV, capture_output=True, text=True)
 
 
-GAS = """[domain]
-length = 0.03
-width = 0.03
-height = 0.03
-walls = ["xlo", "xhi", "zlo"]
-[[species]]
-name = "base"
-[interaction]
-restitution = 0.8
-[generate]
-pattern = "random"
-count = 60
-seed = 7
-region = [0.0, 0.03, 0.0, 0.03, 0.0, 0.015]
-[run]
-steps = 200
-thermo_every = 50
-"""
+GAS = gas_config(run="steps = 200\nthermo_every = 50\n")
 
 r = sid("run", "gas.toml", "-o", "gas", "-q", cfg_text=GAS, name="gas.toml")
 check(r.returncode == 0, f"valid run exits 0 ({r.returncode}: {r.stderr.strip()})")

@@ -28,6 +28,17 @@ skin = 0.000625
 {run}"""
 
 
+def gas_config(size=(0.03, 0.03, 0.03), count=60, seed=7, fill_height=0.015, run="", generate=None,
+               species='[[species]]\nname = "base"\n'):
+    """A box of base grains with walls xlo xhi zlo, periodic in y, e = 0.8: `count` grains placed at random
+    (non-overlapping) below `fill_height`, or the [generate] keys in `generate` (pattern line included)."""
+    L, W, H = size
+    gen = generate if generate is not None else f'pattern = "random"\ncount = {count}\nseed = {seed}\n'
+    return (f'[domain]\nlength = {L}\nwidth = {W}\nheight = {H}\nwalls = ["xlo", "xhi", "zlo"]\n{species}'
+            f'[interaction]\nrestitution = 0.8\n[generate]\n{gen}region = [0.0, {L}, 0.0, {W}, 0.0, {fill_height}]\n'
+            f'[run]\n{run}')
+
+
 def impact_sets(velocity):
     """The authors' in.shock selection: floor raft (centre z < 2 mm) frozen, piston strip x < 2R launched."""
     return f"""[[set]]
