@@ -55,6 +55,7 @@ add_library(sid_sensors STATIC
   src/sensors/wave_fits.cpp
   src/sensors/sensor_record.cpp
   src/sensors/wave_profiles.cpp
+  src/sensors/paper_wavefront.cpp
   src/sensors/dilation.cpp
   src/sensors/sensor_reducer.cpp
   src/sensors/grain_frame.cpp

@@ -92,6 +92,14 @@ nlohmann::json assess_impact(const RunConfig& cfg, const nlohmann::json& results
                    {"z_LD", solution_json(pr.z_LD, R)},
                    {"R_c", solution_json(pr.R_c, R)},
                    {"delta_0_per_row", rows}};
+  // The C_1 that the paper's F_m rule implies on this run (eq. 12 is linear in C_1).
+  if (sensors.is_object() && sensors.contains("paper_wavefront") && pr.F_m3d > 0) {
+    nlohmann::json c1;
+    for (const char* which : {"this_bed", "paper_bed"})
+      if (const auto& w = sensors["paper_wavefront"][which]; w.contains("F_m_N"))
+        c1[which] = w["F_m_N"].get<double>() / pr.F_m3d * theory::kScalingCoefficient;
+    out["theory"]["C_1_from_paper_F_m"] = c1;
+  }
   // Validity lines.
   nlohmann::json v = nlohmann::json::array();
   const double dt_ratio = cfg.sim.dt / pr.tau_c;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sensors/paper_wavefront.h"
 #include "sensors/wave_profiles.h"
 
 namespace sid {
@@ -115,7 +116,20 @@ nlohmann::json SensorRecord::results() const {
           {"per_row", rows},
           {"region", region_json()},
           {"blast_loading", to_json(blast_loading(*this))},
-          {"wavefront_angle", to_json(wavefront_angle(*this))}};
+          {"wavefront_angle", to_json(wavefront_angle(*this))},
+          {"paper_wavefront", paper_wavefront_json()}};
+}
+
+nlohmann::json SensorRecord::paper_wavefront_json() const {
+  // The paper's beds are 160 R deep: its script's columns on such a bed, whatever this bed's depth.
+  const int paper_rows = static_cast<int>(std::lround(160.0 * base_r_ / geo_.pitch()));
+  return {
+      {"rule",
+       "max over the run of each sensor's mean |F| (overlap, speed), mean over the depth rows but the 3 at "
+       "the surface, for the lateral columns 3 .. Z-2 from the piston wall; F_m = sum / Z (the authors' "
+       "analysis script, docs/measurements.md)"},
+      {"this_bed", to_json(paper_wavefront(*this))},
+      {"paper_bed", to_json(paper_wavefront(*this, paper_rows))}};
 }
 
 double SensorRecord::c_p_now() const {

@@ -57,6 +57,7 @@ class SensorRecord {
 
  private:
   nlohmann::json region_json() const;
+  nlohmann::json paper_wavefront_json() const;
 
   SensorGeometry geo_;
   SensorSettings set_;

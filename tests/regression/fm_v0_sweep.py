@@ -37,8 +37,8 @@ from sidtest import Checks, sid_runner  # noqa: E402
 ap = argparse.ArgumentParser()
 ap.add_argument("sid")
 ap.add_argument("work")
-ap.add_argument("--length", type=int, default=320)
-ap.add_argument("--height", type=int, default=80)
+ap.add_argument("--length", type=int, default=240)
+ap.add_argument("--height", type=int, default=160)
 ap.add_argument("--speeds", default="1,3.16227766,5.62341325,7.49894209,10")
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--until", choices=("front", "driver"), default="front",
@@ -112,12 +112,16 @@ def impact(v0):
     alt = {k: float(np.mean(v[np.ix_(cols, rows)][found])) for k, v in other.items()}  # diagnostics
     return {"alt": alt, "regions": regions, "v0": v0, "dt": dt, "dt_over_tau_c": dt / pred[v0]["tau_c"], "t_end": t_end,
             "c_p": c_p["mean"], "c_p_sd": c_p["sd"], "front_speed": summ["impact"]["front_speed_m_per_s"],
-            "max_overlap_over_R": summ.get("max_overlap_over_radius"), "wall_s": summ.get("wall_time_s"), "F_m": float(np.mean(sel[found])), "found": int(found.sum()), "sensors": sel.size,
+            "max_overlap_over_R": summ.get("max_overlap_over_radius"), "wall_s": summ.get("wall_time_s"), "F_m_dsw": float(np.mean(sel[found])), "found": int(found.sum()), "sensors": sel.size,
             "F_m_all_rows": float(np.mean(all_rows[all_rows > 0])), "per_row": per_row,
+            "paper": summ["sensors"]["paper_wavefront"]["paper_bed"],
+            "paper_this_bed": summ["sensors"]["paper_wavefront"]["this_bed"],
             "depth_R": depth_R.tolist(), "F_m3d": pred[v0]["F_m3d"]}
 
 
 res = [impact(v) for v in SPEEDS]
+for r in res:  # the paper's F_m: its analysis script's rule on the columns of its 160 R bed (8 R .. 152 R)
+    r["F_m"] = r["paper"]["F_m_N"]
 json.dump(res, open("fm_v0_sweep.json", "w"), indent=1)
 print(f"rows used: depths {res[0]['depth_R'][0]:.0f}..{res[0]['depth_R'][-1]:.0f} R below the grain line; columns "
       f"{CP_RANGE_R[0]:.0f}..{CP_RANGE_R[1]:.0f} R")
@@ -126,12 +130,17 @@ print("   v0 (m/s)  dt (s)     dt/tau_c  t_end (s)  c_p (m/s)       front (m/s) 
 for r in res:
     print(f"   {r['v0']:7.3g}  {r['dt']:.3e}  {100 * r['dt_over_tau_c']:.2f} %  {r['t_end']:.3e}  "
           f"{r['c_p']:6.2f} +- {r['c_p_sd']:.2f}  {r['front_speed']:8.2f}  {r['wall_s'] or 0:8.0f}")
-print("   v0 (m/s)   F_m (N)    all rows   eq.12 band (N)          F_m/F_m3d(C_1=1)  peaks found")
+p0 = res[0]["paper"]
+print(f"F_m, the paper's rule (sensors.paper_wavefront.paper_bed): max over the run of the sensor's mean |F|, "
+      f"columns {p0['x_over_R'][0]:.0f}..{p0['x_over_R'][1]:.0f} R, Z = {p0['depth_rows']}; DSW: the first-peak "
+      f"detector over the middle half")
+print("   v0 (m/s)   F_m (N)    C_1 implied  eq.12 band (N)          this bed's Z  DSW F_m (N)  all rows   peaks")
 for r in res:
     lo, hi = (r["F_m3d"] / C1 * c for c in (C1 - C1_SD, C1 + C1_SD))
-    print(f"   {r['v0']:7.3g}  {r['F_m']:.4e}  {r['F_m_all_rows']:.4e}  [{lo:.3e}, {hi:.3e}]  "
-          f"C_1 = {r['F_m'] / r['F_m3d'] * C1:.2e}  {r['found']}/{r['sensors']}")
-    print("            per row: " + " ".join(f"{f:.3e}" for f in r["per_row"]))
+    print(f"   {r['v0']:7.3g}  {r['F_m']:.4e}  {r['F_m'] / r['F_m3d'] * C1:.2e}     [{lo:.3e}, {hi:.3e}]  "
+          f"{r['paper_this_bed'].get('F_m_N', float('nan')):.4e}   {r['F_m_dsw']:.4e}  {r['F_m_all_rows']:.4e}  "
+          f"{r['found']}/{r['sensors']}")
+    print("            DSW per row: " + " ".join(f"{f:.3e}" for f in r["per_row"]))
 for r in res:
     check(f"v0 = {r['v0']:g}: c_p at least 0.9 c0 (about c0 below it, about v0 above)", r["c_p"] >= 0.9 * c0_bed,
           f"(c_p {r['c_p']:.2f} m/s, c0 {c0_bed:.2f} m/s)")
@@ -150,11 +159,11 @@ for r in res:
     print(f"   {r['v0']:7.3g}  f_max {al['f_max'] * 1e3:8.3f}  filtered {al['filtered_peak_force'] * 1e3:8.3f}  "
           f"t_peak {al['peak_time'] * 1e3:.3f}  t_f_max {al['f_max_time'] * 1e3:.3f}")
 (slope, icpt), cov = np.polyfit(lv, lf, 1, cov=True) if len(res) > 3 else (np.polyfit(lv, lf, 1), np.zeros((2, 2)))
-slope_all = np.polyfit(lv, np.log([r["F_m_all_rows"] for r in res]), 1)[0]
+slope_dsw = np.polyfit(lv, np.log([r["F_m_dsw"] for r in res]), 1)[0]
 check("F_m ~ v0^(6/5): fitted exponent within 0.1 of 1.2 (eq. 11)", abs(slope - 1.2) <= 0.1,
-      f"(exponent {slope:.3f} +- {np.sqrt(cov[0, 0]):.3f}; all rows {slope_all:.3f})")
+      f"(exponent {slope:.3f} +- {np.sqrt(cov[0, 0]):.3f}; DSW first-peak force {slope_dsw:.3f})")
 for r in res:
     lo, hi = (r["F_m3d"] / C1 * c for c in (C1 - C1_SD, C1 + C1_SD))
-    check(f"v0 = {r['v0']:g}: F_m within eq. 12's C_1 band", lo <= r["F_m"] <= hi,
+    check(f"v0 = {r['v0']:g}: F_m (the paper's rule) within eq. 12's C_1 band", lo <= r["F_m"] <= hi,
           f"(F_m {r['F_m']:.4e} N, band [{lo:.4e}, {hi:.4e}] N)")
 check.finish()
