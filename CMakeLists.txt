@@ -142,6 +142,7 @@ add_library(sid_parallel STATIC
   io/h5md_snapshot.cpp
   io/checkpoint.cpp
   io/sensors_file.cpp
+  io/sensors_xdmf.cpp
 )
 target_include_directories(sid_parallel PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(sid_parallel PUBLIC sid_decomposition sid_io sid_engine MPI::MPI_CXX ${HDF5_C_LIBRARIES})

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/sensors_xdmf.h"
+
 namespace sid {
 
 namespace {
@@ -47,6 +49,29 @@ void dataset(hid_t group, const char* name, const std::vector<double>& v, std::v
   H5Dclose(d), H5Sclose(sp);
 }
 
+// The sensor cells as a mesh for the XDMF sidecar: corner points (x, 0, z), index c (rows + 1) + r, and one
+// quadrilateral per sensor in [column][row] order.
+void write_mesh(hid_t f, const std::vector<double>& xe, const std::vector<double>& ze) {
+  const hid_t m = need_id(H5Gcreate2(f, "xdmf", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "xdmf");
+  std::vector<double> pts;
+  for (double x : xe)
+    for (double z : ze) pts.insert(pts.end(), {x, 0.0, z});
+  dataset(m, "points", pts, {pts.size() / 3, 3}, "m");
+  const hsize_t cols = xe.size() - 1, rows = ze.size() - 1, stride = ze.size();
+  std::vector<long long> quads;
+  for (hsize_t c = 0; c < cols; ++c)
+    for (hsize_t r = 0; r < rows; ++r) {
+      const long long a = static_cast<long long>(c * stride + r), b = a + static_cast<long long>(stride);
+      quads.insert(quads.end(), {a, b, b + 1, a + 1});
+    }
+  const hsize_t qd[2] = {cols * rows, 4};
+  const hid_t sp = H5Screate_simple(2, qd, nullptr);
+  const hid_t d =
+      need_id(H5Dcreate2(m, "quads", H5T_NATIVE_LLONG, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "quads");
+  need(H5Dwrite(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, quads.data()), "quads");
+  H5Dclose(d), H5Sclose(sp), H5Gclose(m);
+}
+
 }  // namespace
 
 void write_sensors_file(const std::string& path, const SensorRecord& sensors, double v0) {
@@ -71,8 +96,10 @@ void write_sensors_file(const std::string& path, const SensorRecord& sensors, do
   // Per sensor: [column][row] arrays, -1 where a detector saw nothing.
   const hid_t s = need_id(H5Gcreate2(f, "sensors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "sensors");
   const std::vector<hsize_t> dims = {static_cast<hsize_t>(g.columns()), static_cast<hsize_t>(g.rows())};
+  std::vector<std::string> names;
   auto field = [&](const char* name, const char* unit,
                    const std::function<double(const SensorDetector&)>& get) {
+    names.push_back(name);
     std::vector<double> v;
     for (const SensorDetector& d : det) v.push_back(get(d));
     dataset(s, name, v, dims, unit);
@@ -91,12 +118,15 @@ void write_sensors_file(const std::string& path, const SensorRecord& sensors, do
   field("f_max_time", "s", [](const SensorDetector& d) { return d.f_max_time; });
   field("samples", "1", [](const SensorDetector& d) { return static_cast<double>(d.samples); });
   H5Gclose(s);
+  write_mesh(f, xe, ze);
   // The decimated time series: /series/column_<c> [sample][row][field], fields in the `fields` attribute.
   if (!sensors.series_columns().empty()) {
     const hid_t ts = need_id(H5Gcreate2(f, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "series");
     std::string fields;
-    for (const char* name : SensorRecord::kSeriesFields)
-      fields += (fields.empty() ? "" : " ") + std::string(name);
+    for (const char* name : SensorRecord::kSeriesFields) {
+      if (!fields.empty()) fields += ' ';
+      fields += name;
+    }
     text_attr(ts, "fields", fields);
     for (std::size_t k = 0; k < sensors.series_columns().size(); ++k) {
       const int c = sensors.series_columns()[k];
@@ -115,6 +145,9 @@ void write_sensors_file(const std::string& path, const SensorRecord& sensors, do
   }
   need(H5Fclose(f), tmp);
   std::filesystem::rename(tmp, path);  // a reader never sees half a file
+  const std::filesystem::path p(path);
+  write_sensors_xdmf(std::filesystem::path(p).replace_extension(".xdmf2").string(), p.filename().string(),
+                     g.columns(), g.rows(), names);
 }
 
 }  // namespace sid

@@ -13,9 +13,10 @@ namespace fs = std::filesystem;
 namespace {
 
 // What `sid run` writes into its directory (the final dump's name is a key: the earlier summary says it).
-const std::vector<std::string> kRunEntries = {"config.toml", "summary.json", "thermo.csv",  "trajectory.dump",
-                                              "final.dump",  "sensors.h5",   "checkpoints", "snapshots",
-                                              "post",        "post_computes"};
+const std::vector<std::string> kRunEntries = {
+    "config.toml", "summary.json", "thermo.csv",    "trajectory.dump",
+    "final.dump",  "sensors.h5",   "sensors.xdmf2", "checkpoints",
+    "snapshots",   "post",         "post_computes"};
 
 std::string earlier_final_dump(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");

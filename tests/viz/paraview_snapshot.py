@@ -88,5 +88,41 @@ check("point_id" in pv and np.array_equal(pv["point_id"].astype(np.int64), ids),
 check(len(pv["times"]) == 1 and abs(pv["times"][0] - t) <= 1e-12 * max(t, 1e-300),
       f"frame time {list(pv['times'])} = H5MD time {t}")
 print("arrays as ParaView typed them:", ", ".join(pv["point_dtypes"]))
+
+# The sensor grid of an impact run (the 2140-grain test bed, a short v0 = 5 m/s impact): sensors.xdmf2 opens as
+# one quadrilateral per sensor carrying every /sensors array, cell for cell the [column][row] datasets.
+imp = os.path.join(WORK, "impact.toml")
+with open(imp, "w") as f:
+    f.write(f"""[domain]
+gravity = 1.625
+[[species]]
+name = "base"
+[run]
+initial = "{os.path.join(HERE, '..', 'data', 'bed_2k.data')}"
+timestep = 1e-6
+[impact]
+v0 = 5.0
+max_time = 0.002
+""")
+irun = os.path.join(WORK, "impact")
+subprocess.run(["mpirun", "-np", "2", "--oversubscribe", SID, "run", imp, "-o", irun, "-q"], env=env, check=True)
+snpz = os.path.join(WORK, "sensors.npz")
+p = subprocess.run([PVPYTHON, os.path.join(HERE, "pv_read_xdmf.py"), os.path.join(irun, "sensors.xdmf2"), snpz],
+                   env=env, capture_output=True, text=True, timeout=300)
+print(p.stdout.strip(), p.stderr.strip()[-2000:], sep="\n")
+check(p.returncode == 0, f"pvpython loads sensors.xdmf2 (exit {p.returncode})")
+if p.returncode == 0:
+    sv = np.load(snpz)
+    with h5py.File(os.path.join(irun, "sensors.h5"), "r") as h:
+        xe, ze = h["grid/x_edges"][()], h["grid/z_edges"][()]
+        fields = {k: h["sensors/" + k][()] for k in h["sensors"]}
+    cols, rows = len(xe) - 1, len(ze) - 1
+    check(int(sv["n_cells"]) == cols * rows, f"ParaView's cell count {int(sv['n_cells'])} = {cols} x {rows} sensors")
+    same = [k for k, v in fields.items() if f"cell_{k}" in sv and np.array_equal(sv[f"cell_{k}"], v.ravel())]
+    check(len(same) == len(fields), f"cell arrays = /sensors datasets value for value ({len(same)}/{len(fields)})")
+    pts = sv["points"]
+    check(np.isclose(pts[:, 0].min(), xe.min()) and np.isclose(pts[:, 0].max(), xe.max()) and
+          np.isclose(pts[:, 2].min(), ze.min()) and np.isclose(pts[:, 2].max(), ze.max()),
+          "the cells span the grid's x and z edges")
 print("PASS" if not failures else f"FAIL: {len(failures)} check(s)")
 sys.exit(1 if failures else 0)
