@@ -75,6 +75,10 @@ if "F_m3d_N" in T:
     lo, hi = T["F_m3d_range_N"]
     a1.axvspan(lo, hi, color="0.85", label="F_m,3D with C_1 = (7.3 +- 3.2) 1e-3")
     a1.axvline(T["F_m3d_N"], color="k", ls="--", label=f"F_m,3D (eq. 11) {T['F_m3d_N']:.3g} N")
+pw0 = sens.get("paper_wavefront", {}).get("this_bed", {})
+if "F_m_N" in pw0:
+    a1.axvline(pw0["F_m_N"], color="C3", ls="-.", label=f"F_m, the paper's rule ({pw0['x_over_R'][0]:.0f}-"
+               f"{pw0['x_over_R'][1]:.0f} R) {pw0['F_m_N']:.3g} N")
 a1.invert_yaxis()
 a1.set_xlabel("F_m (N)")
 a1.set_ylabel("depth below the grain line (R)")
@@ -144,7 +148,14 @@ table = [
     ("c_p (m/s), DSW", sens["c_p_over_rows"]["mean"], f"~ v0 = {v0:g} when v0 > c0"),
     ("grain front speed (m/s)", S["impact"]["front_speed_m_per_s"], "-"),
     ("c0 (m/s), eq. 5 mean over the bed", None, num(T.get("c0_mean_m_per_s"))),
-    ("F_m (N), measurement region", reg["F_m_N"]["mean"], f"{num(T.get('F_m3d_N'))} (eq. 11)"),
+    ("F_m (N), DSW first peak, region", reg["F_m_N"]["mean"], f"{num(T.get('F_m3d_N'))} (eq. 11)"),
+]
+pw = sens.get("paper_wavefront", {}).get("this_bed", {})
+if "F_m_N" in pw:  # the number the paper's fits used (docs/measurements.md: its analysis script's rule)
+    c1 = T.get("C_1_from_paper_F_m", {}).get("this_bed")
+    table += [(f"F_m (N), the paper's rule ({pw['x_over_R'][0]:.0f}-{pw['x_over_R'][1]:.0f} R)", pw["F_m_N"],
+               f"{num(T.get('F_m3d_N'))} (eq. 11); implied C_1 = {num(c1)} (paper 7.3e-3 +- 3.2e-3)")]
+table += [
     ("delta_m (m)", reg["delta_m_m"]["mean"], num(T.get("delta_m_m"))),
     ("delta_m / delta_0", reg["delta_m_over_delta_0"]["mean"], "-"),
     ("v_m (m/s)", reg["v_m_m_per_s"]["mean"], f"L_e = {num(T.get('L_e_m_per_s'))}"),
