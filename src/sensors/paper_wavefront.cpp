@@ -6,7 +6,8 @@ namespace sid {
 
 namespace {
 
-constexpr int kSurfaceRowsLeftOut = 3;  // the script's rows 1 .. Z-3 counted from the floor
+constexpr int kFloorRowsLeftOut =
+    3;  // the script's rows 1 .. Z-3 from the surface ("stop ... before the wall")
 
 }  // namespace
 
@@ -17,11 +18,12 @@ PaperWavefront paper_wavefront(const SensorRecord& rec, int depth_rows) {
   const int Z = p.depth_rows;
   std::vector<double> f, dm, vm;
   double f_sum = 0, dm_sum = 0, vm_sum = 0;
-  // 1-based columns 3 .. Z-2 are 0-based 2 .. Z-3; sid's row 0 is the one under the grain line.
+  // 1-based columns 3 .. Z-2 are 0-based 2 .. Z-3; rows from the grain line down (sid's row 0, as the
+  // script).
   for (int c = 2; c <= Z - 3 && c < g.columns(); ++c) {
     double fs = 0, ds = 0, vs = 0;
     int n = 0;
-    for (int r = kSurfaceRowsLeftOut; r < g.rows(); ++r) {
+    for (int r = 0; r < g.rows() - kFloorRowsLeftOut; ++r) {
       const SensorDetector& d = rec.at(c, r);
       if (d.samples == 0 || d.f_max <= 0) continue;  // an empty bin: NaN in the script, left out by nanmean
       fs += d.f_max, ds += d.delta_m, vs += d.v_m, ++n;

@@ -126,7 +126,7 @@ nlohmann::json SensorRecord::paper_wavefront_json() const {
   return {
       {"rule",
        "max over the run of each sensor's mean |F| (overlap, speed), mean over the depth rows but the 3 at "
-       "the surface, for the lateral columns 3 .. Z-2 from the piston wall; F_m = sum / Z (the authors' "
+       "the floor, for the lateral columns 3 .. Z-2 from the piston wall; F_m = sum / Z (the authors' "
        "analysis script, docs/measurements.md)"},
       {"this_bed", to_json(paper_wavefront(*this))},
       {"paper_bed", to_json(paper_wavefront(*this, paper_rows))}};

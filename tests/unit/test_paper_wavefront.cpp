@@ -28,13 +28,13 @@ SensorRecord record(double depth_R, bool empty_column_5 = false) {
   return rec;
 }
 
-// The value by hand: columns c = 2 .. Z-3 (0-based), rows 3 .. rows-1, sum of column means / Z.
+// The value by hand: columns c = 2 .. Z-3 (0-based), rows 0 .. rows-4 (not the 3 at the floor), sum / Z.
 double by_hand(int Z, int rows, int skip_column = -1) {
   double sum = 0;
   for (int c = 2; c <= Z - 3; ++c) {
     if (c == skip_column) continue;
     double s = 0;
-    for (int r = 3; r < rows; ++r) s += 1000.0 * c + r;
+    for (int r = 0; r < rows - 3; ++r) s += 1000.0 * c + r;
     sum += s / (rows - 3);
   }
   return sum / Z;
@@ -74,7 +74,7 @@ TEST(PaperWavefront, PaperBedColumnsOnAShallowerBed) {
 }
 
 TEST(PaperWavefront, BedTooShallowForTheRuleSaysSo) {
-  const PaperWavefront p = paper_wavefront(record(16));  // 4 rows: no column 3 .. Z-2, no row below 3
+  const PaperWavefront p = paper_wavefront(record(16));  // 4 rows: no column 3 .. Z-2
   EXPECT_FALSE(p.ok());
   EXPECT_TRUE(to_json(p).contains("none_reason"));
 }
