@@ -188,6 +188,12 @@ else:  # before the summary had it: sensors.h5 over the c_p columns
 check(f"F_m (mean peak force over {where}) within 10 %", rel(fm_lig, fm_sid) < TOL,
       f"(sid {fm_sid:.4g} N, LIGGGHTS {fm_lig:.4g} N; per row sid/LIGGGHTS: " +
       ", ".join(f"{p:.3g}/{q:.3g}" for p, q in fm_rows) + ")")
+if "paper_wavefront" in sens and "paper_wavefront" in m:  # the paper's F_m rule (its fits' number)
+    ps, pl = sens["paper_wavefront"]["paper_bed"], m["paper_wavefront"]["paper_bed"]
+    check("the paper's F_m rule (max mean |F|, columns of a 160 R bed) within 10 %",
+          "F_m_N" in ps and "F_m_N" in pl and rel(pl["F_m_N"], ps["F_m_N"]) < TOL,
+          f"(sid {ps.get('F_m_N', float('nan')):.4g} N, LIGGGHTS {pl.get('F_m_N', float('nan')):.4g} N over "
+          f"{ps.get('x_over_R')} R)")
 if "blast_loading" in sens and "blast_loading" in m:  # both summaries report the blast-loading zone
     bl_sid, bl_lig = sens["blast_loading"]["end_x_over_R"], m["blast_loading"]["end_x_over_R"]
     if bl_sid is not None and bl_lig is not None:
