@@ -85,14 +85,19 @@ add_library(sid_decomposition STATIC
 target_include_directories(sid_decomposition PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${METIS_INCLUDE})
 target_link_libraries(sid_decomposition PUBLIC sid_engine PRIVATE ${METIS_LIB})
 
-# Campaigns (src/campaign): sweep expansion, bed sharing, costs, the task state machine. Standard library only.
+# Campaigns (src/campaign): sweep expansion, bed sharing, costs, the task state machine, and the fit of eq. 11
+# to a campaign's sweeps. Standard library and Eigen only.
 add_library(sid_campaign STATIC
   src/campaign/sweep.cpp
   src/campaign/campaign_plan.cpp
   src/campaign/campaign_cost.cpp
   src/campaign/task_state.cpp
+  src/campaign/student_t.cpp
+  src/campaign/fit_scaling.cpp
+  src/campaign/fit_sweeps.cpp
 )
 target_include_directories(sid_campaign PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(sid_campaign PUBLIC Eigen3::Eigen)
 
 # File formats and configuration.
 add_library(sid_io STATIC
@@ -164,7 +169,8 @@ target_link_libraries(sid_driver PUBLIC sid_parallel sid_io sid_channel sid_sens
 add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp
                src/app/prepare_command.cpp src/app/measure_command.cpp src/app/campaign_command.cpp
                src/app/campaign_layout.cpp src/app/campaign_setup.cpp src/app/campaign_task.cpp
-               src/app/campaign_local.cpp src/app/campaign_slurm.cpp src/app/campaign_collect.cpp)
+               src/app/campaign_local.cpp src/app/campaign_slurm.cpp src/app/campaign_collect.cpp
+               src/app/fit_inputs.cpp src/app/fit_command.cpp src/app/fit_table.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(sid PRIVATE sid_driver sid_parallel sid_io sid_channel sid_sensors sid_engine sid_theory
                               sid_campaign MPI::MPI_CXX)

@@ -92,6 +92,7 @@ int collect_campaign(const fs::path& dir, std::ostream& os) {
     rows.push_back(row);
     runs.push_back({{"id", r["id"]},
                     {"bed", r["bed"]},
+                    {"sweep", r.value("sweep", nlohmann::json())},
                     {"state", row["state"]},
                     {"assignments", a},
                     {"summary", summary}});

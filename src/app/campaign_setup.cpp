@@ -83,11 +83,16 @@ nlohmann::json materialize_campaign(const CampaignSpec& spec, const fs::path& di
          {"parent", b.parent >= 0 ? nlohmann::json(plan.beds[b.parent].id) : nlohmann::json()},
          {"assignments", pairs(b.assignments)}});
   }
-  for (const RunPlan& r : plan.runs) {
+  const std::vector<int> block = sweep_block_of_runs(spec.sweeps);
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    const RunPlan& r = plan.runs[k];
     const std::string bed = plan.beds[r.bed].id;
     const RunPoint over{{"run.initial", quoted("../../beds/" + bed + "/bed/bed.h5")}};
     write_config(dir, r.id, configured_toml(spec.run, run_assignments(r.point), over));
-    j["runs"].push_back({{"id", r.id}, {"bed", bed}, {"assignments", pairs(r.point)}});
+    j["runs"].push_back({{"id", r.id},
+                         {"bed", bed},
+                         {"sweep", block[k] >= 0 ? nlohmann::json(block[k]) : nlohmann::json()},
+                         {"assignments", pairs(r.point)}});
   }
   write_json_atomic((dir / "campaign.json").string(), j);
   return j;

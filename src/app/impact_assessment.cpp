@@ -47,6 +47,16 @@ nlohmann::json assess_impact(const RunConfig& cfg, const nlohmann::json& results
   p.packing_fraction = std::isfinite(phi) ? phi : 0.59;  // the medium preset when the bed was not measured
   const double R = p.radius;
   nlohmann::json out;
+  // The theory's inputs, so a collected summary alone is enough for `sid fit` (eq. 11 per run).
+  out["inputs"] = {{"youngs_modulus_Pa", p.youngs_modulus},
+                   {"poisson_ratio", p.poisson_ratio},
+                   {"density_kg_per_m3", p.density},
+                   {"radius_m", R},
+                   {"v0_m_per_s", p.piston_velocity},
+                   {"gravity_m_per_s2", p.gravity},
+                   {"friction", p.friction},
+                   {"cohesion_energy_density_Pa", p.cohesion_energy_density},
+                   {"phi0", p.packing_fraction}};
   if (!theory::validate(p).empty() || p.gravity <= 0) {
     out["theory"] = {{"skipped", "the theory needs g > 0 and the paper's parameter ranges"}};
     return out;

@@ -7,6 +7,7 @@
 
 #include "app/campaign_command.h"
 #include "app/command_errors.h"
+#include "app/fit_command.h"
 #include "app/measure_command.h"
 #include "app/packing_command.h"
 #include "app/predict_command.h"
@@ -17,6 +18,7 @@
 int main(int argc, char** argv) {
   // The campaign manager starts MPI jobs and is none itself (app/campaign_command.h).
   if (argc > 1 && std::string(argv[1]) == "campaign") return sid::campaign_main(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "fit") return sid::fit_main(argc - 1, argv + 1);
   MPI_Init(&argc, &argv);
   CLI::App app{"sid: MPI-parallel soft-sphere DEM for granular solitary waves and surface dilation"};
   app.require_subcommand(1);
@@ -72,6 +74,8 @@ int main(int argc, char** argv) {
 
   // Listed for --help; `sid campaign ...` is dispatched before MPI_Init above.
   app.add_subcommand("campaign", "sweeps of impact runs: plan, submit (--local or Slurm), status, collect")
+      ->allow_extras();
+  app.add_subcommand("fit", "eq. 11 fitted to a campaign's F_m: C_1, r^2 and exponents per sweep")
       ->allow_extras();
 
   int rc = 0;

@@ -51,6 +51,17 @@ std::vector<RunPoint> expand_sweeps(const std::vector<SweepBlock>& blocks) {
   return out;
 }
 
+std::vector<int> sweep_block_of_runs(const std::vector<SweepBlock>& blocks) {
+  if (blocks.empty()) return {-1};
+  std::vector<int> out;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    std::vector<RunPoint> runs;
+    expand_block(blocks[k], runs);
+    out.insert(out.end(), runs.size(), static_cast<int>(k));
+  }
+  return out;
+}
+
 std::vector<std::string> split_key(const std::string& key) {
   std::vector<std::string> parts;
   std::size_t start = 0;

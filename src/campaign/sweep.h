@@ -30,6 +30,8 @@ struct SweepBlock {
 // The runs of all blocks, block after block; within a block the first product key varies slowest, then the
 // zip. No blocks: one run with the base config as it is. A zip of unequal lengths or an empty list throws.
 std::vector<RunPoint> expand_sweeps(const std::vector<SweepBlock>& blocks);
+// The block (0, 1, ...) each run of expand_sweeps comes from; {-1} for the base run without blocks.
+std::vector<int> sweep_block_of_runs(const std::vector<SweepBlock>& blocks);
 
 // What a swept key changes: only the impact run, the material (the run, and the bed it is settled with),
 // or the bed's making (a new pour: [prepare] keys and the grain radius).
