@@ -170,8 +170,10 @@ add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_comm
                src/app/prepare_command.cpp src/app/measure_command.cpp src/app/campaign_command.cpp
                src/app/campaign_layout.cpp src/app/campaign_setup.cpp src/app/campaign_task.cpp
                src/app/campaign_local.cpp src/app/campaign_slurm.cpp src/app/campaign_collect.cpp
-               src/app/fit_inputs.cpp src/app/fit_command.cpp src/app/fit_table.cpp)
+               src/app/fit_inputs.cpp src/app/fit_command.cpp src/app/fit_table.cpp src/app/report_command.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
+# `sid report` finds tools/plot/campaign_report.py in the source tree it was built from.
+target_compile_definitions(sid PRIVATE SID_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(sid PRIVATE sid_driver sid_parallel sid_io sid_channel sid_sensors sid_engine sid_theory
                               sid_campaign MPI::MPI_CXX)
 

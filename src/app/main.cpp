@@ -12,6 +12,7 @@
 #include "app/packing_command.h"
 #include "app/predict_command.h"
 #include "app/prepare_command.h"
+#include "app/report_command.h"
 #include "app/run_command.h"
 #include "io/config_schema.h"
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   // The campaign manager starts MPI jobs and is none itself (app/campaign_command.h).
   if (argc > 1 && std::string(argv[1]) == "campaign") return sid::campaign_main(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "fit") return sid::fit_main(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "report") return sid::report_main(argc - 1, argv + 1);
   MPI_Init(&argc, &argv);
   CLI::App app{"sid: MPI-parallel soft-sphere DEM for granular solitary waves and surface dilation"};
   app.require_subcommand(1);
