@@ -156,14 +156,16 @@ nlohmann::json fit_campaign(const FitInputs& in) {
 int fit_main(int argc, char** argv) {
   CLI::App app{"sid fit: eq. 11 fitted to a campaign's F_m per sweep (C_1, r^2, power-law exponents)"};
   app.name("sid fit");
-  std::string path, format = "text", force = "authors", output;
+  std::string path, format = "text", force = "paper", output;
   app.add_option("campaign", path, "campaign directory, or its results.json (sid campaign collect)")
       ->required()
       ->check(CLI::ExistingPath);
   app.add_option("--format", format, "text (the paper's table), csv or json")
       ->check(CLI::IsMember({"text", "csv", "json"}));
-  app.add_option("--force", force, "F_m of the authors' first-peak detector, or the smoothed one")
-      ->check(CLI::IsMember({"authors", "filtered"}));
+  app.add_option("--force", force,
+                 "F_m: the paper's rule (its fits' number, default), or the DSW first-peak force of the "
+                 "authors' detector or the smoothed one over the middle half")
+      ->check(CLI::IsMember({"paper", "authors", "filtered"}));
   app.add_option("-o,--output", output, "write to this file instead of stdout");
   try {
     app.parse(argc, argv);
@@ -172,8 +174,7 @@ int fit_main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   try {
-    const FitInputs in =
-        read_fit_inputs(path, force == "authors" ? ForcePick::kAuthors : ForcePick::kFiltered);
+    const FitInputs in = read_fit_inputs(path, force_pick(force));
     const nlohmann::json fit = fit_campaign(in);
     const std::string text = format == "json"  ? fit.dump(2) + "\n"
                              : format == "csv" ? fit_table_csv(fit)

@@ -13,7 +13,12 @@ namespace sid {
 namespace fs = std::filesystem;
 
 std::string force_key(ForcePick p) {
+  if (p == ForcePick::kPaper) return "sensors.paper_wavefront.paper_bed.F_m_N";
   return p == ForcePick::kAuthors ? "sensors.region.F_m_N" : "sensors.region.F_m_filtered_N";
+}
+
+ForcePick force_pick(const std::string& name) {
+  return name == "paper" ? ForcePick::kPaper : name == "authors" ? ForcePick::kAuthors : ForcePick::kFiltered;
 }
 
 namespace {
@@ -47,17 +52,30 @@ std::string read_material(FitRunData& r, const nlohmann::json& summary, const fs
 
 // The measured force and the model for one run with a summary; the reason when it cannot be fitted.
 std::string read_forces(FitRunData& r, const nlohmann::json& s, ForcePick pick, const fs::path& config) {
-  const nlohmann::json& region = s.value("sensors", nlohmann::json()).value("region", nlohmann::json());
-  const std::string name = pick == ForcePick::kAuthors ? "F_m_N" : "F_m_filtered_N";
-  if (!region.is_object() || !region.contains(name))
-    return "no F_m: its summary has no " + force_key(pick) + " (an impact run with [sensors] has it)";
-  const nlohmann::json& f = region[name];
-  r.f_sim = f.value("mean", 0.0), r.f_sd = f.value("sd", 0.0), r.f_sensors = f.value("n", 0);
+  const nlohmann::json& sensors = s.value("sensors", nlohmann::json());
+  if (pick == ForcePick::kPaper) {  // one number per run (sum / Z); its spread over the rule's columns
+    const nlohmann::json& w =
+        sensors.value("paper_wavefront", nlohmann::json()).value("paper_bed", nlohmann::json());
+    if (!w.is_object() || !w.contains("F_m_N"))
+      return "no F_m: its summary has no " + force_key(pick) +
+             (w.contains("none_reason") ? " (" + w["none_reason"].get<std::string>() + ")"
+                                        : " (an impact run of this sid version with [sensors] has it)");
+    const nlohmann::json& cols = w.value("F_m_columns_N", nlohmann::json());
+    r.f_sim = w["F_m_N"].get<double>(), r.f_sd = cols.value("sd", 0.0), r.f_sensors = cols.value("n", 0);
+  } else {
+    const nlohmann::json& region = sensors.value("region", nlohmann::json());
+    const std::string name = pick == ForcePick::kAuthors ? "F_m_N" : "F_m_filtered_N";
+    if (!region.is_object() || !region.contains(name))
+      return "no F_m: its summary has no " + force_key(pick) + " (an impact run with [sensors] has it)";
+    const nlohmann::json& f = region[name];
+    r.f_sim = f.value("mean", 0.0), r.f_sd = f.value("sd", 0.0), r.f_sensors = f.value("n", 0);
+  }
   const nlohmann::json& th = s.value("assessment", nlohmann::json()).value("theory", nlohmann::json());
   if (th.is_object() && th.contains("phi0_used")) r.phi0 = th["phi0_used"].get<double>();
   if (const std::string why = read_material(r, s, config); !why.empty()) return why;
   if (r.f_sensors == 0 || !(r.f_sim > 0) || !std::isfinite(r.f_sim))
-    return "no F_m: no sensor of the measurement region saw a wavefront peak";
+    return pick == ForcePick::kPaper ? "no F_m: no sensor of the rule's columns saw a force"
+                                     : "no F_m: no sensor of the measurement region saw a wavefront peak";
   const double k = theory::pair_hertz_stiffness(r.youngs_modulus, r.poisson_ratio, r.radius);
   r.f_model = theory::wavefront_force_3d(1.0, k, theory::particle_mass(r.radius, r.density), r.v0);
   if (!(r.f_model > 0) || !std::isfinite(r.f_model))

@@ -11,9 +11,12 @@
 
 namespace sid {
 
-// Which measured F_m: the authors' first-peak detector or the smoothed one (docs/measurements.md).
-enum class ForcePick { kAuthors, kFiltered };
-std::string force_key(ForcePick p);  // "sensors.region.F_m_N", "sensors.region.F_m_filtered_N"
+// Which measured F_m (docs/measurements.md). kPaper: the paper's rule on the columns of its 160 R bed
+// (sensors.paper_wavefront.paper_bed: what its C_1 fits used); kAuthors, kFiltered: the DSW first-peak forces
+// of the authors' detector and the smoothed one over the middle half (sensors.region).
+enum class ForcePick { kPaper, kAuthors, kFiltered };
+std::string force_key(ForcePick p);             // the summary key of the force
+ForcePick force_pick(const std::string& name);  // "paper", "authors" or "filtered"
 
 struct FitRunData {
   std::string id, bed, state;

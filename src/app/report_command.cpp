@@ -57,11 +57,13 @@ void write_text(const fs::path& p, const std::string& text) {
 int report_main(int argc, char** argv) {
   CLI::App app{"sid report: a campaign's fit table, the paper's figures and one Markdown page"};
   app.name("sid report");
-  std::string dir, out, force = "authors";
+  std::string dir, out, force = "paper";
   app.add_option("campaign", dir, "campaign directory")->required()->check(CLI::ExistingDirectory);
   app.add_option("-o,--output", out, "where the page and figures go (default: CAMPAIGN/report)");
-  app.add_option("--force", force, "F_m of the authors' first-peak detector, or the smoothed one")
-      ->check(CLI::IsMember({"authors", "filtered"}));
+  app.add_option("--force", force,
+                 "F_m: the paper's rule (its fits' number, default), or the DSW first-peak force of the "
+                 "authors' detector or the smoothed one over the middle half")
+      ->check(CLI::IsMember({"paper", "authors", "filtered"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -71,8 +73,7 @@ int report_main(int argc, char** argv) {
   try {
     const fs::path d = fs::absolute(dir), o = out.empty() ? d / "report" : fs::absolute(out);
     collect_campaign(d, std::cout);  // results.json: what the figures read
-    const nlohmann::json fit =
-        fit_campaign(read_fit_inputs(d, force == "authors" ? ForcePick::kAuthors : ForcePick::kFiltered));
+    const nlohmann::json fit = fit_campaign(read_fit_inputs(d, force_pick(force)));
     fs::create_directories(o);
     write_json_atomic((o / "fit.json").string(), fit);
     write_text(o / "fit.csv", fit_table_csv(fit));

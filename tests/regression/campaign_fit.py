@@ -67,11 +67,23 @@ for r in results["runs"]:
     k = 4 / 3 * E / (2 * (1 - nu * nu)) * math.sqrt(R / 2)
     m = rho * 4 / 3 * math.pi * R ** 3
     fm = k * (5 * m * v0 * v0 / (4 * k)) ** 0.6
-    fs = S["sensors"]["region"]["F_m_N"]["mean"]
+    fs = S["sensors"]["paper_wavefront"]["paper_bed"]["F_m_N"]  # the default force: the paper's rule
     num, den = num + fs * fm, den + fm * fm
     check(f"{r['id']}: v0 in its summary is its swept value", abs(v0 - float(r["assignments"]["impact.v0"])) < 1e-12)
 check("C_1 = sum F_sim F_m,3D / sum F_m,3D^2 recomputed from the summaries", abs(f["C1"] / (num / den) - 1) < 1e-9,
       f"{f['C1']} vs {num / den}")
+
+# --force authors fits the DSW first-peak force of the middle half instead.
+num_a = den_a = 0.0
+for r in results["runs"]:
+    S, i = r["summary"], r["summary"]["assessment"]["inputs"]
+    k = 4 / 3 * i["youngs_modulus_Pa"] / (2 * (1 - i["poisson_ratio"] ** 2)) * math.sqrt(i["radius_m"] / 2)
+    m = i["density_kg_per_m3"] * 4 / 3 * math.pi * i["radius_m"] ** 3
+    fm = k * (5 * m * i["v0_m_per_s"] ** 2 / (4 * k)) ** 0.6
+    num_a, den_a = num_a + S["sensors"]["region"]["F_m_N"]["mean"] * fm, den_a + fm * fm
+fa = json.loads(sid("fit", "fit", "--format", "json", "--force", "authors").stdout)["sweeps"][0]["fit"]
+check("--force authors: C_1 of the region's first-peak F_m", abs(fa["C1"] / (num_a / den_a) - 1) < 1e-9,
+      f"{fa['C1']} vs {num_a / den_a}")
 
 rows = list(csv.DictReader(io.StringIO(sid("fit", "fit", "--format", "csv").stdout)))
 check("CSV: one row, n = 4, the same C_1", len(rows) == 1 and rows[0]["n"] == "4" and
