@@ -591,6 +591,7 @@ void read_sensors(const toml::table& root, const std::string& path, RunConfig& c
     if (*e < 1) r.fail("series_every", "must be >= 1 (keep every n-th sample)");
     s.series_every = static_cast<int>(*e);
   }
+  s.paper_interval_s = r.positive("paper_interval", 0.0);
   for (const char* key : {"cw_range_R", "cp_range_R"})
     if (auto v = r.numbers(key, 2)) {
       if (!((*v)[0] >= 0 && (*v)[1] > (*v)[0])) r.fail(key, "must be [from, to] with 0 <= from < to");
@@ -827,6 +828,7 @@ std::string config_echo(const RunConfig& c) {
       st.insert("prominence", m.detect.prominence);
       st.insert("cw_range_R", toml::array{m.cw_range[0], m.cw_range[1]});
       st.insert("cp_range_R", toml::array{m.cp_range[0], m.cp_range[1]});
+      if (m.paper_interval_s > 0) st.insert("paper_interval", m.paper_interval_s);
       if (!m.series_x_R.empty()) {
         toml::array xs;
         for (double x : m.series_x_R) xs.push_back(x);

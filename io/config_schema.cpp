@@ -59,6 +59,8 @@ std::vector<SchemaEntry> experiment_schema() {
        "filtered wavefront detector: centred moving average over this many samples (odd)"},
       {"sensors", "prominence", "float", "-", "0.5",
        "filtered detector: the first smoothed maximum above this fraction of the largest"},
+      {"sensors", "paper_interval", "float", "s", "pitch / (2 max(v0, c0))",
+       "the authors' output interval for the paper's F_m rule (their 250 steps of 1e-6 s at 10 m/s)"},
       {"sensors", "cw_range_R", "float[2]", "R", "[6, 46]",
        "column centres (x - x_lo) / R of the c_w fit (the authors' bins 2..12)"},
       {"sensors", "cp_range_R", "float[2]", "R", "[78, 158]",

@@ -85,6 +85,7 @@ void write_sensors_file(const std::string& path, const SensorRecord& sensors, do
   number_attr(f, "piston_speed_m_per_s", v0);
   number_attr(f, "base_radius_m", sensors.base_radius());  // R of the first species: the _over_R unit
   number_attr(f, "sample_every_steps", static_cast<double>(sensors.every()));
+  number_attr(f, "paper_every_samples", static_cast<double>(sensors.settings().detect.paper_every));
   const hid_t grid = need_id(H5Gcreate2(f, "grid", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "grid");
   std::vector<double> xe, ze;
   for (int c = 0; c <= g.columns(); ++c) xe.push_back(g.x_edge(c));
@@ -117,6 +118,10 @@ void write_sensors_file(const std::string& path, const SensorRecord& sensors, do
   field("f_max", "N", [](const SensorDetector& d) { return d.f_max; });
   field("f_max_time", "s", [](const SensorDetector& d) { return d.f_max_time; });
   field("samples", "1", [](const SensorDetector& d) { return static_cast<double>(d.samples); });
+  // The maxima at the authors' output interval (root attribute paper_every_samples): the paper's F_m rule.
+  field("f_max_paper", "N", [](const SensorDetector& d) { return d.f_max_paper; });
+  field("delta_m_paper", "m", [](const SensorDetector& d) { return d.delta_m_paper; });
+  field("v_m_paper", "m s-1", [](const SensorDetector& d) { return d.v_m_paper; });
   H5Gclose(s);
   write_mesh(f, xe, ze);
   // The decimated time series: /series/column_<c> [sample][row][field], fields in the `fields` attribute.

@@ -76,8 +76,11 @@ int measure(const MeasureOptions& o) {
 
   // The first frame is the origin: the grid over the bed at the start, and the t = 0 sample.
   const GrainFrame origin = read_post_pair(o.dumps, steps.front(), axes);
-  FrameSensors sensors(origin, *cfg.sensors, base.radius, impact_sensor_quanta(base, cfg.impact->v0), every,
-                       dt);
+  SensorSettings set = *cfg.sensors;  // the paper-cadence maxima at the in-situ grid's interval
+  if (set.paper_interval_s <= 0)
+    set.paper_interval_s =
+        sensor_pitch(set, base.radius) / (2.0 * impact_wave_speed(*cfg.impact, cfg.species, cfg.sim));
+  FrameSensors sensors(origin, set, base.radius, impact_sensor_quanta(base, cfg.impact->v0), every, dt);
   std::size_t from_positions = 0;
   for (std::size_t k = 0; k < steps.size(); ++k) {
     GrainFrame f = k == 0 ? origin : read_post_pair(o.dumps, steps[k], axes);

@@ -25,8 +25,8 @@ PaperWavefront paper_wavefront(const SensorRecord& rec, int depth_rows) {
     int n = 0;
     for (int r = 0; r < g.rows() - kFloorRowsLeftOut; ++r) {
       const SensorDetector& d = rec.at(c, r);
-      if (d.samples == 0 || d.f_max <= 0) continue;  // an empty bin: NaN in the script, left out by nanmean
-      fs += d.f_max, ds += d.delta_m, vs += d.v_m, ++n;
+      if (d.samples == 0 || d.f_max_paper <= 0) continue;  // an empty bin: NaN in the script (nanmean)
+      fs += d.f_max_paper, ds += d.delta_m_paper, vs += d.v_m_paper, ++n;
     }
     if (n == 0) continue;
     f.push_back(fs / n), dm.push_back(ds / n), vm.push_back(vs / n);

@@ -3,12 +3,13 @@
 // F_m), read from the authors' analysis script (efrizz-umd/SID_runout,
 // HarvestAndPlotFun_production_loadonly.m: Fmag_shocktrack_pos, F_forcetrack_mean_vsdepth; comp script:
 // store_F_SW_avg). There, per sensor, the value is the maximum over the whole run of the sensor's mean |F|
-// (mean overlap, mean speed); per lateral column c = 3 .. Z-2 (1-based, Z = the number of depth rows) the
-// mean over the depth rows but the 3 at the floor; F_m = the mean over a vector of Z entries of which the 4
-// unused ones stay 0. The script indexes the lateral column with the depth-row count, so the columns are the
-// first ones from the piston wall (8 R to 4 (Z-2) R at the 4 R pitch: the blast-loading zone on the paper's
-// 160 R bed), not the middle of the channel, and its "vs depth" curves run along the channel. Pure function
-// of a SensorRecord.
+// (mean overlap, mean speed) in their dumps every 250 steps (here: the detectors' *_paper maxima, taken at
+// that interval); per lateral column c = 3 .. Z-2 (1-based, Z = the number of depth rows) the mean over the
+// depth rows but the 3 at the floor; F_m = the mean over a vector of Z entries of which the 4 unused ones
+// stay 0. The script indexes the lateral column with the depth-row count, so the columns are the first ones
+// from the piston wall (8 R to 4 (Z-2) R at the 4 R pitch: the blast-loading zone on the paper's 160 R bed),
+// not the middle of the channel, and its "vs depth" curves run along the channel. Pure function of a
+// SensorRecord.
 #include <nlohmann/json.hpp>
 
 #include "sensors/sensor_record.h"

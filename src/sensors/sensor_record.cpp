@@ -12,6 +12,10 @@ namespace sid {
 SensorRecord::SensorRecord(const SensorGeometry& g, const SensorSettings& set, double base_radius,
                            std::uint64_t every, double interval_s)
     : geo_(g), set_(set), base_r_(base_radius), every_(every), interval_(interval_s) {
+  set_.detect.paper_every =
+      set_.paper_interval_s > 0 && interval_s > 0
+          ? std::max(1, static_cast<int>(std::lround(set_.paper_interval_s / interval_s)))
+          : 1;
   det_.assign(static_cast<std::size_t>(geo_.sensors()), SensorDetector{});
   for (double x : set_.series_x_R) {
     const int c = static_cast<int>(std::floor(x * base_r_ / geo_.pitch()));
@@ -108,6 +112,8 @@ nlohmann::json SensorRecord::results() const {
           {"grain_line_m", geo_.grain_line()},
           {"sample_every_steps", every_},
           {"sample_interval_s", interval_},
+          {"paper_interval_s", interval_ * set_.detect.paper_every},
+          {"paper_every_samples", set_.detect.paper_every},
           {"membership", set_.rule == SensorMembership::kWhole ? "whole" : "centre"},
           {"cw_range_R", {set_.cw_range[0], set_.cw_range[1]}},
           {"cp_range_R", {set_.cp_range[0], set_.cp_range[1]}},

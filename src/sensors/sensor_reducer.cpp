@@ -27,7 +27,10 @@ SensorReducer::SensorReducer(const Simulation& sim, const SensorSettings& set, d
   geo_ = SensorGeometry(d.lo[0], d.hi[0], d.lo[2], grain_line, pitch);
   every_ = set.every > 0 ? set.every : sensor_sampling_steps(pitch, wave_speed, sim.settings().dt);
   root_ = cm.rank() == 0;
-  record_ = SensorRecord(geo_, set, base_radius, every_, every_ * sim.settings().dt);  // fed on rank 0 only
+  SensorSettings with_paper = set;
+  if (with_paper.paper_interval_s <= 0) with_paper.paper_interval_s = pitch / (2.0 * wave_speed);
+  record_ =
+      SensorRecord(geo_, with_paper, base_radius, every_, every_ * sim.settings().dt);  // rank 0 feeds it
   t0_ = sim.counters().time;
 }
 

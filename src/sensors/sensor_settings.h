@@ -16,6 +16,7 @@ struct DetectorSettings {
   int smoothing = 5;            // filtered detector: centred moving average over this many samples (odd)
   double prominence = 0.5;  // filtered detector: first smoothed maximum above this fraction of the largest
   double arrival_force = 1e-7;  // the authors' arrival: mean |F| above this (N), or 100 x its start value
+  int paper_every = 1;  // the paper-cadence maxima take every n-th sample (the authors' output interval)
 };
 
 struct SensorSettings {
@@ -27,6 +28,9 @@ struct SensorSettings {
   double cp_range[2] = {78, 158};  // ... of the c_p fit (bins 20..40)
   std::vector<double> series_x_R;  // columns (x / R from x_lo) whose every row keeps a time series
   int series_every = 1;            // ... of every n-th sample (decimation)
+  // The authors' output interval (s) for the paper-cadence maxima; 0 = half the time the wave takes to cross
+  // one sensor, pitch / (2 max(v0, c0)): their 250 steps of 1e-6 s at 10 m/s on 5 mm sensors.
+  double paper_interval_s = 0;
 };
 
 // The sensor size: the given pitch, or 4 R of the base grain (the authors' 5 mm at R = 1.25 mm).

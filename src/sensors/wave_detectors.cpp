@@ -23,6 +23,11 @@ void SensorDetector::add(double t, const SensorSample& s, const DetectorSettings
   if (s.overlap > delta_m) delta_m = s.overlap, delta_m_time = t;
   if (speed > v_m) v_m = speed, v_m_time = t;
   if (s.force_abs > f_max) f_max = s.force_abs, f_max_time = t;
+  if ((samples - 1) % std::max(1, set.paper_every) == 0) {
+    f_max_paper = std::max(f_max_paper, s.force_abs);
+    delta_m_paper = std::max(delta_m_paper, s.overlap);
+    v_m_paper = std::max(v_m_paper, speed);
+  }
   // The authors' detector (MATLAB findpeaks, no options): the first sample above both neighbours whose rise
   // over the baseline exceeds the threshold.
   if (samples >= 3 && peak_time < 0 && prev_[1] > prev_[0] && prev_[1] > lat && f0_lat_ > 0 &&
@@ -67,11 +72,12 @@ void SensorDetector::finish(const DetectorSettings& set) {
 
 nlohmann::json SensorDetector::to_json() const {
   return nlohmann::json::array(
-      {arrival_time, peak_time,    peak_force, filtered_time, filtered_force,  delta_0,
-       delta_m,      delta_m_time, v_m,        v_m_time,      f_max,           f_max_time,
-       samples,      f0_abs_,      f0_lat_,    base_sum_,     prev_[0],        prev_[1],
-       prev_t_[0],   prev_t_[1],   window_,    window_t_,     smooth_prev_[0], smooth_prev_[1],
-       smooth_t_[0], smooth_t_[1], smooth_n_,  smooth_max_,   maxima_});
+      {arrival_time,  peak_time,    peak_force, filtered_time, filtered_force,  delta_0,
+       delta_m,       delta_m_time, v_m,        v_m_time,      f_max,           f_max_time,
+       samples,       f0_abs_,      f0_lat_,    base_sum_,     prev_[0],        prev_[1],
+       prev_t_[0],    prev_t_[1],   window_,    window_t_,     smooth_prev_[0], smooth_prev_[1],
+       smooth_t_[0],  smooth_t_[1], smooth_n_,  smooth_max_,   maxima_,         f_max_paper,
+       delta_m_paper, v_m_paper});
 }
 
 SensorDetector SensorDetector::from_json(const nlohmann::json& j) {
@@ -92,6 +98,11 @@ SensorDetector SensorDetector::from_json(const nlohmann::json& j) {
   d.smooth_n_ = next().get<int>();
   d.smooth_max_ = next().get<double>();
   d.maxima_ = next().get<std::vector<std::array<double, 2>>>();
+  if (k + 3 <= j.size()) {
+    for (double* v : {&d.f_max_paper, &d.delta_m_paper, &d.v_m_paper}) *v = next().get<double>();
+  } else {  // a checkpoint of an earlier version: its maxima at every sample stand in for them
+    d.f_max_paper = d.f_max, d.delta_m_paper = d.delta_m, d.v_m_paper = d.v_m;
+  }
   return d;
 }
 

@@ -18,6 +18,9 @@ struct SensorDetector {
   double delta_0 = 0, delta_m = 0, delta_m_time = -1;
   double v_m = 0, v_m_time = -1;
   double f_max = 0, f_max_time = -1;  // max mean |F|
+  // The same maxima over the samples at the authors' output interval only (every paper_every-th sample from
+  // the first): what their dumps every 250 steps could see (sensors/paper_wavefront.h).
+  double f_max_paper = 0, delta_m_paper = 0, v_m_paper = 0;
   int samples = 0;
 
   void add(double t, const SensorSample& s, const DetectorSettings& set);

@@ -20,8 +20,9 @@ SensorRecord record(double depth_R, bool empty_column_5 = false) {
     for (int r = 0; r < g.rows(); ++r) {
       SensorDetector d;
       d.samples = (empty_column_5 && c == 5) ? 0 : 100;
-      d.f_max = 1000.0 * c + r;
-      d.delta_m = 2.0 * d.f_max, d.v_m = 3.0 * d.f_max;
+      d.f_max_paper = 1000.0 * c + r;  // the maxima at the authors' cadence are the rule's input
+      d.delta_m_paper = 2.0 * d.f_max_paper, d.v_m_paper = 3.0 * d.f_max_paper;
+      d.f_max = 10.0 * d.f_max_paper;  // the every-sample maximum is not
       state.push_back(d.to_json());
     }
   rec.restore(state);
@@ -77,4 +78,41 @@ TEST(PaperWavefront, BedTooShallowForTheRuleSaysSo) {
   const PaperWavefront p = paper_wavefront(record(16));  // 4 rows: no column 3 .. Z-2
   EXPECT_FALSE(p.ok());
   EXPECT_TRUE(to_json(p).contains("none_reason"));
+}
+
+TEST(PaperCadence, MaximaSeeOnlyEveryNthSampleFromTheFirst) {
+  // A spike at sample 3 that the authors' dumps every 5th sample (0, 5, 10, ...) never saw, a smaller one
+  // at 5.
+  DetectorSettings set;
+  set.paper_every = 5;
+  SensorDetector d;
+  for (int k = 0; k < 12; ++k) {
+    SensorSample s;
+    s.count = 4;
+    s.force_abs = k == 3 ? 9.0 : k == 5 ? 4.0 : 1.0;
+    s.overlap = k == 3 ? 3e-6 : 1e-6;
+    s.velocity = Vec3(k == 3 ? 2.0 : k == 10 ? 0.5 : 0.1, 0, 0);
+    d.add(1e-4 * k, s, set);
+  }
+  EXPECT_EQ(d.f_max, 9.0);
+  EXPECT_EQ(d.f_max_paper, 4.0);
+  EXPECT_EQ(d.delta_m, 3e-6);
+  EXPECT_EQ(d.delta_m_paper, 1e-6);
+  EXPECT_EQ(d.v_m, 2.0);
+  EXPECT_EQ(d.v_m_paper, 0.5);
+  // The checkpoint round trip keeps them; an earlier version's detector (without them) takes the maxima.
+  const SensorDetector back = SensorDetector::from_json(d.to_json());
+  EXPECT_EQ(back.f_max_paper, 4.0);
+  nlohmann::json old = d.to_json();
+  old.erase(old.size() - 1), old.erase(old.size() - 1), old.erase(old.size() - 1);
+  EXPECT_EQ(SensorDetector::from_json(old).f_max_paper, 9.0);
+}
+
+TEST(PaperCadence, RecordTakesTheIntervalInSamples) {
+  SensorSettings set;
+  set.paper_interval_s = 2.5e-4;
+  const SensorRecord rec(SensorGeometry(0.0, 40 * R, 0.0, 20 * R, 4 * R), set, R, 50, 5e-5);
+  EXPECT_EQ(rec.settings().detect.paper_every, 5);
+  const SensorRecord fine(SensorGeometry(0.0, 40 * R, 0.0, 20 * R, 4 * R), SensorSettings{}, R, 50, 5e-5);
+  EXPECT_EQ(fine.settings().detect.paper_every, 1);  // no interval: every sample
 }
