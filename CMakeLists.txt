@@ -164,7 +164,7 @@ target_link_libraries(sid_driver PUBLIC sid_parallel sid_io sid_channel sid_sens
 add_executable(sid src/app/main.cpp src/app/run_command.cpp src/app/predict_command.cpp
                src/app/prepare_command.cpp src/app/measure_command.cpp src/app/campaign_command.cpp
                src/app/campaign_layout.cpp src/app/campaign_setup.cpp src/app/campaign_task.cpp
-               src/app/campaign_local.cpp src/app/campaign_slurm.cpp src/app/campaign_collect.cpp)
+               src/app/campaign_estimate.cpp src/app/campaign_local.cpp src/app/campaign_slurm.cpp src/app/campaign_collect.cpp)
 target_include_directories(sid PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(sid PRIVATE sid_driver sid_parallel sid_io sid_channel sid_sensors sid_engine sid_theory
                               sid_campaign MPI::MPI_CXX)

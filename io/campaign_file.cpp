@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -115,6 +116,23 @@ void read_slurm(const std::string& file, const toml::table* t, SlurmSettings& s)
   }
 }
 
+void read_cadence(const std::string& file, const toml::table* t, CampaignSpec& c) {
+  if (!t) return;
+  const std::vector<std::string>& keys = cadence_keys();
+  for (const auto& [k, v] : *t) {
+    const std::string key(k.str());
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      std::string list;
+      for (const std::string& x : keys) list += (list.empty() ? "" : ", ") + x;
+      throw ConfigError(at(file, v) + ": [cadence] " + key + ": not an output interval (one of " + list +
+                        ")");
+    }
+    if (!v.is_integer() || v.value<std::int64_t>().value() < 1)
+      throw ConfigError(at(file, v) + ": [cadence] " + key + ": expected a whole number of steps >= 1");
+    c.cadence.emplace_back(key, static_cast<std::uint64_t>(v.value<std::int64_t>().value()));
+  }
+}
+
 std::string existing(const std::string& file, const std::string& base, const std::string& key) {
   const fs::path p = fs::absolute(fs::path(file).parent_path() / base).lexically_normal();
   if (!fs::exists(p)) throw ConfigError(file + ": [campaign] " + key + ": file not found: " + p.string());
@@ -160,13 +178,28 @@ CampaignSpec load_campaign(const std::string& path) {
   }
   CampaignSpec c;
   c.path = path;
-  only_keys(path, root, "campaign file", {"campaign", "slurm", "sweep"});
+  only_keys(path, root, "campaign file", {"campaign", "slurm", "sweep", "cadence"});
   const toml::table* t = root["campaign"].as_table();
   if (!t) throw ConfigError(path + ": [campaign] table required (name, run, bed)");
   read_campaign_table(path, *t, c);
   read_slurm(path, root["slurm"].as_table(), c.slurm);
   read_sweeps(path, root.get("sweep"), c);
+  read_cadence(path, root["cadence"].as_table(), c);
+  for (const SweepBlock& b : c.sweeps)  // a swept interval and a scaled one would fight over the key
+    for (const auto* lists : {&b.product, &b.zip})
+      for (const auto& kv : *lists)
+        for (const auto& [key, steps] : c.cadence)
+          if (kv.first == key)
+            throw ConfigError(path + ":" + std::to_string(b.line) + ": " + key +
+                              " is both swept and in [cadence]: give it in one place");
   return c;
+}
+
+const std::vector<std::string>& cadence_keys() {
+  static const std::vector<std::string> keys = {"run.dump_every",       "run.snapshot_every",
+                                                "run.checkpoint_every", "run.thermo_every",
+                                                "post.every",           "sensors.every"};
+  return keys;
 }
 
 namespace {
@@ -232,6 +265,17 @@ ConfigFigures config_figures(const std::string& toml_text) {
     f.g = std::abs((*g)[2].value_or(-f.g));
   else
     f.g = std::abs(t["domain"]["gravity"].value_or(f.g));
+  const char* axes[3] = {"length", "width", "height"};
+  for (int k = 0; k < 3; ++k) f.size_m[k] = t["domain"][axes[k]].value_or(0.0);
+  f.youngs_modulus = t["species"][0]["youngs_modulus"].value_or(f.youngs_modulus);
+  f.poisson_ratio = t["species"][0]["poisson_ratio"].value_or(f.poisson_ratio);
+  f.density = t["species"][0]["density"].value_or(f.density);
+  if (const toml::array* sp = t["species"].as_array())
+    for (const toml::node& e : *sp)
+      if (const toml::table* st = e.as_table()) f.radii.push_back((*st)["radius"].value_or(1.25e-3));
+  if (const toml::array* fr = t["prepare"]["fractions"].as_array())
+    for (const toml::node& e : *fr) f.fractions.push_back(e.value<double>().value_or(0.0));
+  f.pitch = t["sensors"]["pitch"].value_or(0.0);
   f.dt = t["run"]["timestep"].value_or(f.dt);
   f.steps = t["run"]["steps"].value_or<std::uint64_t>(0);
   f.dump_every = t["run"]["dump_every"].value_or<std::uint64_t>(0);

@@ -1,6 +1,7 @@
 #pragma once
 // The campaign file (jobs/campaigns/*.toml, docs/campaigns.md): strict TOML like a run config; and the
 // configs of its beds and runs, made from the base files with the swept values put in.
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,7 +29,13 @@ struct CampaignSpec {
   double rate = 0;  // particle-steps/s per core for `plan`; 0: measured runs, else docs/performance.md's
   std::vector<SweepBlock> sweeps;
   SlurmSettings slurm;
+  // [cadence]: output intervals in steps for the base run (run.dump_every, post.every, ...), scaled for each
+  // run with its wave-crossing time: pitch / max(v0, c0) / dt (docs/campaigns.md).
+  std::vector<std::pair<std::string, std::uint64_t>> cadence;
 };
+
+// The step-interval keys a [cadence] table may scale.
+const std::vector<std::string>& cadence_keys();
 
 // Throws ConfigError naming file:line for a syntax error, an unknown key or table, a wrong type, a swept key
 // that is no configuration key (`sid schema`), or base files that do not exist.
@@ -42,10 +49,16 @@ std::string configured_toml(const std::string& base, const RunPoint& assign, con
 // What `plan` needs from a config's text: the bed's size and preset, the run's steps, time step, limits.
 struct ConfigFigures {
   double size_R[3] = {1600, 16, 160};
+  double size_m[3] = {0, 0, 0};  // [domain] length, width, height when given (they win over size_R)
   std::string preset = "medium";
   double radius = 1.25e-3, g = 1.625, dt = 1e-6, v0 = 10, max_time = 0;
+  double youngs_modulus = 5e6, poisson_ratio = 0.2, density = 2500;  // the first species
+  double pitch = 0;                                                  // [sensors] pitch; 0: 4 R
+  std::vector<double> radii, fractions;  // every species' radius; [prepare] fractions (empty: the first)
   std::uint64_t steps = 0, dump_every = 0, checkpoint_every = 0;
   int checkpoint_keep = 2;
+  // The channel's length, width and height in metres.
+  double channel(int axis) const { return size_m[axis] > 0 ? size_m[axis] : size_R[axis] * radius; }
 };
 ConfigFigures config_figures(const std::string& toml_text);
 

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/campaign_collect.h"
+#include "app/campaign_estimate.h"
 #include "app/campaign_setup.h"
 #include "app/campaign_submit.h"
 #include "app/campaign_task.h"

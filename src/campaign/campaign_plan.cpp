@@ -41,21 +41,18 @@ RunPoint run_assignments(const RunPoint& p) {
 
 CampaignPlan plan_campaign(const std::vector<RunPoint>& points, Preparation prep) {
   CampaignPlan plan;
-  // The base bed comes first whenever a run uses it or a bed is re-settled from it.
-  bool base_needed = false;
-  for (const RunPoint& p : points) {
-    const RunPoint b = bed_assignments(p);
-    const bool pours = std::any_of(b.begin(), b.end(),
-                                   [](const Assignment& a) { return key_role(a.key) == KeyRole::kPour; });
-    base_needed |= b.empty() || (!pours && prep == Preparation::kResettle);
-  }
-  if (base_needed) plan.beds.push_back({"", {}, -1});
   for (std::size_t r = 0; r < points.size(); ++r) {
     const RunPoint b = bed_assignments(points[r]);
-    const bool pours = std::any_of(b.begin(), b.end(),
-                                   [](const Assignment& a) { return key_role(a.key) == KeyRole::kPour; });
+    RunPoint pour;  // the keys that make the channel: a new pour
+    for (const Assignment& a : b)
+      if (key_role(a.key) == KeyRole::kPour) pour.push_back(a);
     int bed = 0;
-    if (!b.empty()) bed = bed_index(plan.beds, b, pours || prep == Preparation::kRepour ? -1 : 0);
+    if (prep == Preparation::kRepour || pour.size() == b.size()) {
+      bed = bed_index(plan.beds, b, -1);
+    } else {  // the paper's pre-settled beds: the pour with the base material, re-settled with the new one
+      const int parent = bed_index(plan.beds, pour, -1);
+      bed = bed_index(plan.beds, b, parent);
+    }
     plan.runs.push_back({numbered("run", r, points.size()), points[r], bed});
   }
   for (std::size_t k = 0; k < plan.beds.size(); ++k) plan.beds[k].id = numbered("bed", k, plan.beds.size());

@@ -1,6 +1,6 @@
 #pragma once
-// Which bed each run of a campaign starts from, and which beds must be made (poured, or re-settled from the
-// campaign's first bed), sharing a bed between all runs that differ only in impact keys. Pure.
+// Which bed each run of a campaign starts from, and which beds must be made (poured, or re-settled from a
+// poured bed), sharing a bed between all runs that differ only in impact keys. Pure.
 #include <string>
 #include <vector>
 
@@ -8,8 +8,9 @@
 
 namespace sid {
 
-// How a run with a new material gets its bed: re-settle the campaign's poured bed with the material (the
-// paper's pre-settled beds), or pour a new one with it. A new radius or [prepare] key always pours.
+// How a run with a new material gets its bed: re-settle the poured bed of its channel (the base pour, or the
+// pour with its own [prepare] keys and radii, in the base material) with the material (the paper's
+// pre-settled beds), or pour a new one with it. A new radius or [prepare] key always pours.
 enum class Preparation { kResettle, kRepour };
 
 struct BedPlan {

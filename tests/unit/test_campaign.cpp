@@ -109,6 +109,34 @@ TEST(CampaignPlan, RepourAndNewRadiiPourTheirOwnBeds) {
   EXPECT_TRUE(run_assignments({{"prepare.preset", "\"loose\""}}).empty());
 }
 
+TEST(CampaignPlan, AMaterialOnANewChannelResettlesThatChannelsPour) {
+  // The paper's density sweep at each phi0: every preset poured once with the base material, each density
+  // re-settled from its preset's pour; the lunar-like grain: the R = 125 um pour re-settled with E and rho.
+  SweepBlock rho, lunar;
+  rho.product = {{"prepare.preset", {"\"loose\"", "\"compact\""}}, {"species.0.density", {"800", "25000"}}};
+  lunar.zip = {{"species.0.radius", {"1.25e-4"}}, {"species.0.youngs_modulus", {"5e8"}}};
+  const CampaignPlan p = plan_campaign(expand_sweeps({rho, lunar}), Preparation::kResettle);
+  ASSERT_EQ(p.runs.size(), 5u);
+  ASSERT_EQ(p.beds.size(), 8u);  // 2 pours + 4 re-settled, the R pour + its re-settle
+  EXPECT_EQ(values(p.beds[0].assignments), "prepare.preset=\"loose\";");
+  EXPECT_EQ(p.beds[0].parent, -1);
+  EXPECT_EQ(p.beds[p.runs[0].bed].parent, 0);
+  EXPECT_EQ(p.beds[p.runs[1].bed].parent, 0);
+  EXPECT_EQ(values(p.beds[p.runs[1].bed].assignments), "prepare.preset=\"loose\";species.0.density=25000;");
+  const int compact = p.beds[p.runs[2].bed].parent;
+  EXPECT_EQ(values(p.beds[compact].assignments), "prepare.preset=\"compact\";");
+  EXPECT_EQ(p.beds[p.runs[3].bed].parent, compact);
+  const BedPlan& moon = p.beds[p.runs[4].bed];
+  ASSERT_GE(moon.parent, 0);
+  EXPECT_EQ(values(p.beds[moon.parent].assignments), "species.0.radius=1.25e-4;");
+  EXPECT_EQ(p.beds[moon.parent].parent, -1);
+  for (const BedPlan& b : p.beds) EXPECT_TRUE(b.parent < 0 || p.beds[b.parent].parent < 0);  // one level
+  // Repour: every material its own pour.
+  const CampaignPlan r = plan_campaign(expand_sweeps({rho}), Preparation::kRepour);
+  EXPECT_EQ(r.beds.size(), 4u);
+  for (const BedPlan& b : r.beds) EXPECT_EQ(b.parent, -1);
+}
+
 TEST(CampaignTaskState, ExitCodesAndWhatSubmitDoesNext) {
   EXPECT_EQ(state_after_exit(0), TaskState::kDone);
   EXPECT_EQ(state_after_exit(75), TaskState::kCut);
@@ -169,6 +197,33 @@ TEST(CampaignCost, GrainsStepsCoreHoursDisk) {
   EXPECT_DOUBLE_EQ(core_hours(3.6e10, 1e7), 1.0);
   EXPECT_DOUBLE_EQ(run_disk_bytes(1000, 2, 0), 1000 * (2 * 480.0 + 240.0));
   EXPECT_DOUBLE_EQ(run_disk_bytes(1000, 1, 9), 1000 * (480.0 + 10 * 240.0));
+  // sensors.h5 of a 72 x 41 grid measured 320 104 B (13 arrays of 8 B per sensor + its layout).
+  EXPECT_NEAR(results_disk_bytes(72, 41) - 30e3, 320104, 0.01 * 320104);
+}
+
+TEST(CampaignCost, CadenceKeepsItsNumberOfWaveCrossings) {
+  // 5 mm pitch, front at 10 m/s, dt 1e-6: 500 steps per crossing.
+  EXPECT_DOUBLE_EQ(crossing_steps(5e-3, 10, 1e-6), 500);
+  EXPECT_EQ(scaled_cadence(250, 500, 500), 250u);
+  EXPECT_EQ(scaled_cadence(250, 500, 5000), 2500u);  // dt / 10: ten times the steps, the same time
+  EXPECT_EQ(scaled_cadence(250, 500, 200), 100u);    // a 2.5x faster wave
+  EXPECT_EQ(scaled_cadence(250, 500, 1), 1u);        // never 0 (0 would switch the output off)
+}
+
+TEST(CampaignCost, RanksFromTheSlabModel) {
+  // docs/scaling.md: the paper's channel, ~600k grains, a face of ~900 grains, messages ~190 grain-steps.
+  const double n = grains_in_channel(1600, 16, 160, 0.62);
+  const double face = halo_face_grains(n, 1600, 2.5);
+  EXPECT_NEAR(face, n * 2.5 / 1600, 1e-9);
+  EXPECT_DOUBLE_EQ(slab_efficiency(n, 1, face, 190), 1.0);
+  const double e128 = (n / 128) / (n / 128 + face + 190);
+  EXPECT_DOUBLE_EQ(slab_efficiency(n, 128, face, 190), e128);
+  EXPECT_GT(e128, 0.8);                                // 128 ranks: ~81 %, the paper's `processors 1 128 1`
+  EXPECT_LT(slab_efficiency(n, 256, face, 190), 0.8);  // 256: ~68 %
+  EXPECT_EQ(ranks_for_run(n, face, 190, 0.8, 400), 128);
+  EXPECT_EQ(ranks_for_run(n, face, 190, 0.8, 100), 64);  // a short channel caps the slabs
+  // The example's 1 400 grains: at 2 ranks the messages (190 grain-steps) cost more than 20 % of 700.
+  EXPECT_EQ(ranks_for_run(1400, 2.2, 190, 0.8, 16), 1);
 }
 
 namespace {
@@ -212,6 +267,29 @@ TEST(CampaignFile, ReadsTheCampaignAndPutsValuesIntoTheBaseConfig) {
   const ConfigFigures f = config_figures(configured_toml(c.bed, {}, {}));
   EXPECT_EQ(f.size_R[0], 32);
   EXPECT_EQ(f.size_R[2], 16);
+  EXPECT_DOUBLE_EQ(f.channel(2), 16 * 1.25e-3);
+  EXPECT_TRUE(c.cadence.empty());
+  write(d / "c2.toml",
+        "[campaign]\nname = \"c\"\nrun = \"run.toml\"\nbed = \"bed.toml\"\n"
+        "[cadence]\n\"run.dump_every\" = 250\n\"post.every\" = 50\n");
+  const CampaignSpec c2 = load_campaign((d / "c2.toml").string());
+  ASSERT_EQ(c2.cadence.size(), 2u);  // in key order
+  EXPECT_EQ(c2.cadence[1].first, "run.dump_every");
+  EXPECT_EQ(c2.cadence[1].second, 250u);
+  EXPECT_EQ(c2.cadence[0].second, 50u);
+  // The figures plan needs from a run config: material, pitch, domain sizes in metres.
+  const ConfigFigures g = config_figures(
+      "[domain]\nheight = 0.2\n[[species]]\nname = \"a\"\nyoungs_modulus = 5e8\ndensity = 3000\nradius = "
+      "6e-4\n"
+      "[[species]]\nname = \"b\"\nradius = 1.2e-3\n[sensors]\npitch = 5e-3\n[prepare]\nfractions = [0.9, "
+      "0.1]\n");
+  EXPECT_EQ(g.youngs_modulus, 5e8);
+  EXPECT_EQ(g.density, 3000);
+  EXPECT_EQ(g.pitch, 5e-3);
+  EXPECT_EQ(g.radii, (std::vector<double>{6e-4, 1.2e-3}));
+  EXPECT_EQ(g.fractions, (std::vector<double>{0.9, 0.1}));
+  EXPECT_DOUBLE_EQ(g.channel(2), 0.2);
+  EXPECT_DOUBLE_EQ(g.channel(0), 1600 * 6e-4);
 }
 
 TEST(CampaignFile, ErrorsNameTheLine) {
@@ -237,6 +315,15 @@ TEST(CampaignFile, ErrorsNameTheLine) {
   EXPECT_NE(message("preparation = \"later\"\n").find("resettle or repour"), std::string::npos);
   EXPECT_NE(message("[[sweep]]\nproduct = { \"youngs_modulus\" = [1] }\n").find("not a configuration key"),
             std::string::npos);
+  EXPECT_NE(
+      message("[cadence]\n\"run.steps\" = 5\n").find("c.toml:6: [cadence] run.steps: not an output interval"),
+      std::string::npos);
+  EXPECT_NE(message("[cadence]\n\"run.dump_every\" = 0\n").find("whole number of steps >= 1"),
+            std::string::npos);
+  EXPECT_NE(
+      message("[cadence]\n\"run.dump_every\" = 250\n[[sweep]]\nproduct = { \"run.dump_every\" = [1] }\n")
+          .find("both swept and in [cadence]"),
+      std::string::npos);
   // A [[species]] entry the base file does not have.
   write(d / "c.toml", "[campaign]\nname = \"c\"\nrun = \"run.toml\"\nbed = \"bed.toml\"\n");
   EXPECT_THROW(configured_toml((d / "run.toml").string(), {{"species.1.density", "3000"}}, {}), ConfigError);
