@@ -3,8 +3,10 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -37,7 +39,20 @@ std::string need_string(const std::string& file, const toml::table& t, const std
   return n->value<std::string>().value();
 }
 
+// The TOML text of a swept value; floats in their shortest exact form (5e7, 0.1), not 17 digits.
 std::string value_text(const toml::node& n) {
+  if (const auto* f = n.as_floating_point()) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, f->get());
+    std::string s(buf, r.ptr);
+    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // stays a float in TOML
+    return s;
+  }
+  if (const toml::array* a = n.as_array()) {
+    std::string s = "[";
+    for (std::size_t k = 0; k < a->size(); ++k) s += (k ? ", " : "") + value_text((*a)[k]);
+    return s + "]";
+  }
   std::ostringstream o;
   n.visit([&](const auto& v) { o << toml::toml_formatter{v}; });
   return o.str();
@@ -251,6 +266,58 @@ std::string configured_toml(const std::string& base, const RunPoint& assign, con
   std::ostringstream o;
   o << root << "\n";
   return o.str();
+}
+
+namespace {
+
+// Gravity as its magnitude along -z (a number g, or [0, 0, -g]); -1 for any other vector.
+double gravity_magnitude(const toml::node& n) {
+  if (auto v = n.value<double>()) return std::abs(*v);
+  const toml::array* a = n.as_array();
+  if (!a || a->size() != 3 || (*a)[0].value_or(1.0) != 0 || (*a)[1].value_or(1.0) != 0) return -1;
+  return std::abs((*a)[2].value_or(0.0));
+}
+
+bool same_value(const toml::node& x, const toml::node& y) {
+  const auto nx = x.value<double>(), ny = y.value<double>();
+  if (nx && ny && (x.is_number() && y.is_number()))
+    return std::abs(*nx - *ny) <= 1e-12 * std::max(std::abs(*nx), std::abs(*ny));
+  const toml::array *ax = x.as_array(), *ay = y.as_array();
+  if (ax && ay) {
+    if (ax->size() != ay->size()) return false;
+    for (std::size_t k = 0; k < ax->size(); ++k)
+      if (!same_value((*ax)[k], (*ay)[k])) return false;
+    return true;
+  }
+  if (x.is_string() && y.is_string()) return x.value<std::string>() == y.value<std::string>();
+  return false;
+}
+
+}  // namespace
+
+std::function<bool(const Assignment&)> base_value_test(const std::string& base) {
+  auto root = std::make_shared<toml::table>(toml::parse_file(base));
+  return [root](const Assignment& a) {
+    const std::vector<std::string> p = split_key(a.key);
+    const toml::table parsed = toml::parse("v = " + a.value);
+    const toml::node& want = *parsed.get("v");
+    const toml::node* have =
+        p.size() == 3 ? (*root)[p[0]][std::stoul(p[1])][p[2]].node() : (*root)[p[0]][p[1]].node();
+    toml::table fallback;
+    if (!have) {
+      const SchemaEntry* e = find_schema(p.front(), p.back());
+      if (!e) return false;
+      if (e->type == "string") return want.value<std::string>() == e->fallback;
+      try {
+        fallback = toml::parse("v = " + e->fallback);
+      } catch (const toml::parse_error&) {
+        return false;  // a described default ("from the preset"): not a value to compare
+      }
+      have = fallback.get("v");
+    }
+    if (a.key == "domain.gravity") return gravity_magnitude(*have) == gravity_magnitude(want);
+    return same_value(*have, want);
+  };
 }
 
 ConfigFigures config_figures(const std::string& toml_text) {

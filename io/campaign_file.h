@@ -2,6 +2,7 @@
 // The campaign file (jobs/campaigns/*.toml, docs/campaigns.md): strict TOML like a run config; and the
 // configs of its beds and runs, made from the base files with the swept values put in.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,6 +46,10 @@ CampaignSpec load_campaign(const std::string& path);
 // then `overrides` (the campaign's own: the bed of a run, the parent of a re-settled bed). Relative paths in
 // [run] initial and [prepare] from are made absolute (the new file lives elsewhere).
 std::string configured_toml(const std::string& base, const RunPoint& assign, const RunPoint& overrides);
+
+// A test of whether an assignment sets a key to what the config file `base` already gives it (its own value,
+// else the schema's default): numbers compare by value, gravity by |g|. For plan_campaign's bed sharing.
+std::function<bool(const Assignment&)> base_value_test(const std::string& base);
 
 // What `plan` needs from a config's text: the bed's size and preset, the run's steps, time step, limits.
 struct ConfigFigures {

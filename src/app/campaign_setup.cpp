@@ -57,7 +57,8 @@ std::string sid_executable() {
 }
 
 nlohmann::json materialize_campaign(const CampaignSpec& spec, const fs::path& dir) {
-  const CampaignPlan plan = plan_campaign(expand_sweeps(spec.sweeps), spec.preparation);
+  const CampaignPlan plan =
+      plan_campaign(expand_sweeps(spec.sweeps), spec.preparation, base_value_test(spec.bed));
   nlohmann::json j = {{"name", spec.name},
                       {"campaign_file", fs::absolute(spec.path).string()},
                       {"sid", sid_executable()},

@@ -39,10 +39,13 @@ RunPoint run_assignments(const RunPoint& p) {
   return out;
 }
 
-CampaignPlan plan_campaign(const std::vector<RunPoint>& points, Preparation prep) {
+CampaignPlan plan_campaign(const std::vector<RunPoint>& points, Preparation prep,
+                           const std::function<bool(const Assignment&)>& same_as_base) {
   CampaignPlan plan;
   for (std::size_t r = 0; r < points.size(); ++r) {
-    const RunPoint b = bed_assignments(points[r]);
+    RunPoint b;
+    for (const Assignment& a : bed_assignments(points[r]))
+      if (!same_as_base || !same_as_base(a)) b.push_back(a);
     RunPoint pour;  // the keys that make the channel: a new pour
     for (const Assignment& a : b)
       if (key_role(a.key) == KeyRole::kPour) pour.push_back(a);

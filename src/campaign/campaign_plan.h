@@ -1,6 +1,7 @@
 #pragma once
 // Which bed each run of a campaign starts from, and which beds must be made (poured, or re-settled from a
 // poured bed), sharing a bed between all runs that differ only in impact keys. Pure.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,10 @@ struct CampaignPlan {
   std::vector<RunPlan> runs;
 };
 
-CampaignPlan plan_campaign(const std::vector<RunPoint>& points, Preparation prep);
+// `same_as_base`: whether an assignment sets what the base bed config already has (its value or the
+// default); such keys do not make a new bed (a density sweep's 2.5 g/cc runs on the pour itself).
+CampaignPlan plan_campaign(const std::vector<RunPoint>& points, Preparation prep,
+                           const std::function<bool(const Assignment&)>& same_as_base = {});
 
 // The keys of a run point that apply to its bed config, or to its impact config.
 RunPoint bed_assignments(const RunPoint& p);
