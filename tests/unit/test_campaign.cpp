@@ -292,6 +292,31 @@ TEST(CampaignFile, ReadsTheCampaignAndPutsValuesIntoTheBaseConfig) {
   EXPECT_DOUBLE_EQ(g.channel(0), 1600 * 6e-4);
 }
 
+TEST(CampaignFile, KeysSetToTheBaseValueShareTheBaseBed) {
+  const auto d = scratch("base_value");
+  write(d / "bed.toml",
+        "[[species]]\nname = \"base\"\n[interaction]\nrestitution = 0.55\n[prepare]\npreset = \"compact\"\n");
+  const auto same = base_value_test((d / "bed.toml").string());
+  EXPECT_TRUE(same({"interaction.restitution", "0.55"}));  // the file's own value
+  EXPECT_FALSE(same({"interaction.restitution", "0.5"}));
+  EXPECT_TRUE(same({"species.0.density", "2500"}));  // absent: the schema default 2500
+  EXPECT_TRUE(same({"species.0.density", "2.5e3"}));
+  EXPECT_FALSE(same({"species.0.density", "800"}));
+  EXPECT_TRUE(same({"domain.gravity", "1.625"}));  // default [0, 0, -1.625]
+  EXPECT_TRUE(same({"domain.gravity", "[0, 0, -1.625]"}));
+  EXPECT_FALSE(same({"domain.gravity", "3.721"}));
+  EXPECT_TRUE(same({"prepare.preset", "\"compact\""}));
+  EXPECT_FALSE(same({"prepare.preset", "\"loose\""}));
+  EXPECT_FALSE(same({"prepare.fractions", "[1.0, 0.0]"}));  // a described default: never "the same"
+  SweepBlock rho;
+  rho.product = {{"prepare.preset", {"\"loose\"", "\"compact\""}}, {"species.0.density", {"800", "2500"}}};
+  const CampaignPlan p = plan_campaign(expand_sweeps({rho}), Preparation::kResettle, same);
+  ASSERT_EQ(p.beds.size(), 4u);  // loose pour + its 800 re-settle, the base (compact) pour + its 800
+  EXPECT_EQ(p.beds[p.runs[1].bed].parent, -1);  // loose at 2500: the loose pour itself
+  EXPECT_EQ(values(p.beds[p.runs[1].bed].assignments), "prepare.preset=\"loose\";");
+  EXPECT_TRUE(p.beds[p.runs[3].bed].assignments.empty());  // compact at 2500: the base bed
+}
+
 TEST(CampaignFile, ErrorsNameTheLine) {
   const auto d = scratch("errors");
   write(d / "bed.toml", "[prepare]\n");
