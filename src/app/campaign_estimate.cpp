@@ -20,9 +20,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// sid's rate per core when nothing better is known (docs/performance.md: 9 804-grain piston impact, 1 rank).
-constexpr double kSidRate = 6.70e6;
-constexpr const char* kSidRateSource = "docs/performance.md: 9 804-grain piston impact, 1 rank";
+// sid's rates per core when nothing better is known (docs/performance.md, 1 rank, quiet host): the 9
+// 804-grain piston impact, and the 104 574-grain settled bed (pooled median), the largest sid was measured
+// on.
+struct MeasuredRate {
+  double grains, rate;
+  const char* source;
+};
+constexpr MeasuredRate kSidRates[] = {
+    {9804, 6.70e6, "docs/performance.md: 9 804-grain piston impact, 1 rank"},
+    {104574, 6.08e6,
+     "docs/performance.md: 104 574-grain settled bed, 1 rank; see docs/campaigns.md at 600k"}};
 // LIGGGHTS 3.8.0 on the paper's 588 954-grain channel, 1 rank (../shared/bench/BASELINE.md, median of 3).
 constexpr double kLiggghtsRate = 1.97e6;
 constexpr const char* kLiggghtsRateSource = "../shared/bench/BASELINE.md: 588 954 grains, 1 rank";
@@ -159,15 +167,21 @@ double estimated_bed_grains(const ConfigFigures& bed) {
 }
 
 void print_plan(const nlohmann::json& plan, const fs::path& dir, double rate, std::ostream& os) {
-  const double measured = measured_rate(plan, dir);
-  const double r = rate > 0 ? rate : measured > 0 ? measured : kSidRate;
-  const char* source = rate > 0       ? "the campaign's [campaign] rate"
-                       : measured > 0 ? "the median of this campaign's done runs"
-                                      : kSidRateSource;
   os << "campaign " << plan["name"].get<std::string>() << ": " << plan["beds"].size() << " beds, "
      << plan["runs"].size() << " runs, " << plan["ranks"].get<int>() << " rank(s) each, in " << dir.string()
      << "\n";
   const std::map<std::string, Bed> beds = print_beds(plan, dir, os);
+  // Without a given or measured rate: sid's measurement on the bed size nearest (in log) the largest bed's.
+  double largest = 0;
+  for (const auto& [id, b] : beds) largest = std::max(largest, b.grains);
+  const MeasuredRate* near = &kSidRates[0];
+  for (const MeasuredRate& m : kSidRates)
+    if (std::abs(std::log(m.grains / largest)) < std::abs(std::log(near->grains / largest))) near = &m;
+  const double measured = measured_rate(plan, dir);
+  const double r = rate > 0 ? rate : measured > 0 ? measured : near->rate;
+  const char* source = rate > 0       ? "the campaign's [campaign] rate"
+                       : measured > 0 ? "the median of this campaign's done runs"
+                                      : near->source;
   Totals t;
   for (const auto& run : plan["runs"]) print_run(run, dir, beds.at(run["bed"].get<std::string>()), r, t, os);
   char line[700];
