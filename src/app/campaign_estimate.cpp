@@ -12,6 +12,7 @@
 #include "app/campaign_layout.h"
 #include "campaign/campaign_cost.h"
 #include "channel/prepare_spec.h"
+#include "theory/contact_time.h"
 #include "theory/sound_speed.h"
 
 namespace sid {
@@ -103,6 +104,14 @@ std::map<std::string, Bed> print_beds(const nlohmann::json& plan, const fs::path
   return beds;
 }
 
+// Hertz contact time of two grains of the run's first species at the bed's smallest radius, at v0: the pair
+// that bounds sid's time-step check (engine/time_step.h; a wall contact lasts 2^(1/5) longer).
+double pair_contact_time(const ConfigFigures& run, double r_min) {
+  const double m = 4.0 / 3.0 * std::numbers::pi * std::pow(r_min, 3) * run.density;
+  const double e_eff = run.youngs_modulus / (2.0 * (1.0 - run.poisson_ratio * run.poisson_ratio));
+  return theory::hertz_contact_time(m / 2, e_eff, r_min / 2, run.v0);
+}
+
 struct Totals {
   double particle_steps = 0, sid_hours = 0, liggghts_hours = 0, results = 0, state = 0;
 };
@@ -141,6 +150,11 @@ void print_run(const nlohmann::json& run, const fs::path& dir, const Bed& bed, d
   if (run.contains("cadence"))
     for (const auto& [key, n] : run["cadence"].items()) os << "; " << key << "=" << n.get<std::uint64_t>();
   os << "\n";
+  const double tau =
+      pair_contact_time(f, b.radii.empty() ? R : *std::min_element(b.radii.begin(), b.radii.end()));
+  if (f.dt > 0.02 * tau)
+    os << "  warning: " << run["id"].get<std::string>() << ": dt = " << f.dt << " s is " << 100 * f.dt / tau
+       << " % of the Hertz contact time " << tau << " s at v0: sid run refuses above 2 %\n";
 }
 
 }  // namespace

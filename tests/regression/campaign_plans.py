@@ -60,6 +60,8 @@ def check_all():
         check(f"{name}: plan exits 0", p.returncode == 0, p.stderr[-500:])
         if p.returncode != 0:
             continue
+        warnings = [l for l in p.stdout.splitlines() if "warning:" in l]
+        check(f"{name}: every dt within 2 % of the Hertz contact time at v0", not warnings, "; ".join(warnings[:3]))
         j = json.load(open(os.path.join(d, "campaign.json")))
         bad = []
         for run in j["runs"]:
@@ -150,6 +152,16 @@ zip = {{ "run.timestep" = [1e-7] }}
     shown = re.findall(r"run\.dump_every=(\d+)", p.stdout)
     check("plan prints every run's derived interval", len(shown) == len(runs), f"({len(shown)} of {len(runs)})")
     # A swept interval and a scaled one for the same key: a config error at the sweep's line.
+    # A time step sid would refuse: E 5 GPa at 316 m/s with dt 1e-6 s is 14.6 % of the paper's tau_c 6.848e-6 s
+    # (Table "youngs": 1e-7 s is its 1.46 %).
+    bad = text.replace("[[sweep]]\nzip", '[[sweep]]\nproduct = { "species.0.youngs_modulus" = [5e9], "impact.v0" = [316.0] }\n'
+                       "[[sweep]]\nzip")
+    open(os.path.join(WORK, "bad_dt.toml"), "w").write(bad)
+    p, _ = plan(os.path.join(WORK, "bad_dt.toml"), "bad_dt")
+    taus = [float(t) for t in re.findall(r"warning: run\d+: dt = 1e-06 s is \S+ % of the Hertz contact time (\S+) s",
+                                         p.stdout)]
+    check("a time step above 2 % of tau_c at v0 is flagged", any(abs(t / 6.848e-6 - 1) < 0.005 for t in taus),
+          str(taus))
     line = text.count("\n") + 1
     open(path, "a").write('[[sweep]]\nproduct = { "run.dump_every" = [10] }\n')
     p, _ = plan(path, "cadence_bad")
