@@ -13,7 +13,7 @@ double impact_steps(std::uint64_t steps, double max_time, double dt, double leng
                     double v0, double g) {
   if (steps > 0) return static_cast<double>(steps);
   const double limit = max_time > 0 ? max_time : 3.0 * length_m / v0 + 10.0 * std::sqrt(2.0 * height_m / g);
-  return std::ceil(limit / dt);
+  return std::ceil(limit / dt - 1e-9);  // 0.004 / 1e-6 is 4000.0000000000005 in binary: 4000 steps
 }
 
 double core_hours(double particle_steps, double rate_per_core) {

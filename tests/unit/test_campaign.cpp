@@ -191,6 +191,8 @@ TEST(CampaignCost, GrainsStepsCoreHoursDisk) {
   EXPECT_NEAR(grains_in_channel(1600, 16, 160, 0.59), 576930, 1);
   EXPECT_EQ(impact_steps(5000, 0.1, 1e-6, 1, 1, 10, 9.81), 5000);
   EXPECT_EQ(impact_steps(0, 0.03, 1e-6, 1, 1, 10, 9.81), 30000);
+  EXPECT_EQ(impact_steps(0, 0.004, 1e-6, 1, 1, 10, 9.81), 4000);  // not 4001 from 4000.0000000000005
+  EXPECT_EQ(impact_steps(0, 0.45, 1e-8, 1, 1, 10, 9.81), 45000000);
   // The default limit 3 L / v0 + 10 sqrt(2 H / g): L = 2 m, H = 0.2 m, v0 = 10, g = 1.625 -> 0.6 + 4.961 s.
   EXPECT_NEAR(impact_steps(0, 0, 1e-6, 2, 0.2, 10, 1.625),
               std::ceil((0.6 + 10 * std::sqrt(0.4 / 1.625)) / 1e-6), 1);
