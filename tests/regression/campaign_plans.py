@@ -3,7 +3,8 @@
   all     every jobs/campaigns/*.toml with a [campaign] table plans (exit 0), each run's config has its swept
           values and its bed, each resettled bed names its parent's bed.h5
   cadence a campaign sweeping E and rho: the derived intervals follow the wave-crossing time pitch / c0 / dt,
-          c0 ~ E^(1/3) rho^(-1/3) (the exponents taken from the paper's eqs. 3-5, evaluated here independently)
+          c0 from sid's theory code (`sid predict`), whose exponents E^(1/3) rho^(-1/3) are checked against the
+          paper's eqs. 3-5 evaluated here independently
   paper   paper_base at paper scale: particle-steps of the base run within 10 % of 600k x 2e6, and its LIGGGHTS
           core-hours equal to particle-steps / 1.97 M/s (../shared/bench/BASELINE.md, 588 954 grains, 1 rank)
 usage: campaign_plans.py MODE SID SOURCE_DIR WORKDIR"""
@@ -95,13 +96,26 @@ def c0(E, rho, nu=0.2, R=1.25e-3, phi=0.6, g=1.625, z=0.2):
     return math.sqrt(3) / 2 * math.sqrt(E * math.sqrt(2 * R) / (3 * (1 - nu * nu) * m) * math.sqrt(d0) * 6 * R * R)
 
 
+def predicted_c0(name, values):
+    """c0 at the floor from sid's theory code (`sid predict`, phi 0.6 as the impact run), one per value."""
+    p = subprocess.run([SID, "predict", "--sweep", f"{name}=" + ",".join(str(v) for v in values), "--set",
+                        "packing_fraction=0.6", "--format", "csv"], env=ENV, capture_output=True, text=True)
+    rows = p.stdout.strip().split("\n")
+    k = rows[0].split(",").index("c0_floor")
+    return [float(r.split(",")[k]) for r in rows[1:]]
+
+
 def check_cadence():
     camp = os.path.join(SRC, "jobs", "campaigns")
-    # Exponents of c0 in E and rho from the equations above (not assumed): a local log-log slope.
-    aE = math.log(c0(5e7, 2500) / c0(5e6, 2500)) / math.log(10)
-    arho = math.log(c0(5e6, 25000) / c0(5e6, 2500)) / math.log(10)
-    check("eqs. 3-5 give c0 ~ E^(1/3) rho^(-1/3)", abs(aE - 1 / 3) < 1e-12 and abs(arho + 1 / 3) < 1e-12,
-          f"(exponents {aE:.15f}, {arho:.15f})")
+    # The exponents of c0 in E and rho: from sid's theory code (sid predict) and, independently, from the
+    # equations above: a log-log slope over a decade.
+    cE, crho = predicted_c0("youngs_modulus", [5e6, 5e7]), predicted_c0("density", [2500, 25000])
+    aE, arho = math.log10(cE[1] / cE[0]), math.log10(crho[1] / crho[0])
+    bE = math.log(c0(5e7, 2500) / c0(5e6, 2500)) / math.log(10)
+    brho = math.log(c0(5e6, 25000) / c0(5e6, 2500)) / math.log(10)
+    check("sid predict's c0 ~ E^(1/3) rho^(-1/3), as eqs. 3-5 give", abs(aE - bE) < 1e-6 and abs(arho - brho) < 1e-6
+          and abs(bE - 1 / 3) < 1e-12 and abs(brho + 1 / 3) < 1e-12,
+          f"(sid {aE:.9f} {arho:.9f}; eqs. {bE:.15f} {brho:.15f})")
     # A base run at v0 = 0.5 m/s, below c0 (~9.5 m/s for the base grain) at every swept value: the wave speed
     # is c0 everywhere (at the paper's v0 = 10 m/s the base run is v0-limited).
     base = open(os.path.join(camp, "paper", "impact.toml")).read().replace("\nv0 = 10\n", "\nv0 = 0.5\n")
@@ -135,15 +149,20 @@ zip = {{ "run.timestep" = [1e-7] }}
     check("the base material keeps the given intervals",
           cfgs[0]["run"]["dump_every"] == 250 and cfgs[0]["post"]["every"] == 50 and
           cfgs[0]["run"]["checkpoint_every"] == 25000, str(runs[0]["cadence"]))
+    # Expected: the base interval times c0(base) / c0(run), c0 from sid predict (v0 below c0 everywhere).
+    cE, crho = predicted_c0("youngs_modulus", E), predicted_c0("density", rho)
+    check("v0 = 0.5 m/s is below every c0", min(cE + crho) > 0.5, str(min(cE + crho)))
     for k, e in enumerate(E):
-        want = 25000 * (5e6 / e) ** (1 / 3)
+        check(f"E = {e:g}: c0 = {cE[k]:.4g} m/s is c0(5 MPa) (E / 5 MPa)^(1/3)",
+              abs(cE[k] / cE[0] / (e / 5e6) ** (1 / 3) - 1) < 1e-6)
+        want = 25000 * cE[0] / cE[k]
         got = cfgs[k]["run"]["checkpoint_every"]
         check(f"E = {e:g}: checkpoint_every = 25000 (5 MPa / E)^(1/3)", abs(got - want) <= 0.5, f"({got}, {want:.2f})")
-        want = 250 * (5e6 / e) ** (1 / 3)
+        want = 250 * cE[0] / cE[k]
         got = cfgs[k]["run"]["dump_every"]
         check(f"E = {e:g}: dump_every = 250 (5 MPa / E)^(1/3)", abs(got - want) <= 0.5, f"({got}, {want:.2f})")
     for k, r in enumerate(rho):
-        want = 25000 * (r / 2500) ** (1 / 3)
+        want = 25000 * crho[1] / crho[k]  # rho[1] is the base 2500
         got = cfgs[len(E) + k]["run"]["checkpoint_every"]
         check(f"rho = {r}: checkpoint_every = 25000 (rho / 2500)^(1/3)", abs(got - want) <= 0.5, f"({got}, {want:.2f})")
     last = cfgs[-1]["run"]
