@@ -93,7 +93,9 @@ nlohmann::json materialize_campaign(const CampaignSpec& spec, const fs::path& di
                                    ? 0
                                    : wave_crossing_steps(config_figures(configured_toml(spec.run, {}, {})),
                                                          config_figures(configured_toml(spec.bed, {}, {})));
-  for (const RunPlan& r : plan.runs) {
+  const std::vector<int> block = sweep_block_of_runs(spec.sweeps);
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    const RunPlan& r = plan.runs[k];
     const std::string bed = plan.beds[r.bed].id;
     RunPoint over{{"run.initial", quoted("../../beds/" + bed + "/bed/bed.h5")}};
     nlohmann::json cadence = nlohmann::json::object();
@@ -107,7 +109,11 @@ nlohmann::json materialize_campaign(const CampaignSpec& spec, const fs::path& di
       }
     }
     write_config(dir, r.id, configured_toml(spec.run, run_assignments(r.point), over));
-    j["runs"].push_back({{"id", r.id}, {"bed", bed}, {"assignments", pairs(r.point)}, {"cadence", cadence}});
+    j["runs"].push_back({{"id", r.id},
+                         {"bed", bed},
+                         {"sweep", block[k] >= 0 ? nlohmann::json(block[k]) : nlohmann::json()},
+                         {"assignments", pairs(r.point)},
+                         {"cadence", cadence}});
   }
   write_json_atomic((dir / "campaign.json").string(), j);
   return j;

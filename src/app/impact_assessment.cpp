@@ -47,6 +47,16 @@ nlohmann::json assess_impact(const RunConfig& cfg, const nlohmann::json& results
   p.packing_fraction = std::isfinite(phi) ? phi : 0.59;  // the medium preset when the bed was not measured
   const double R = p.radius;
   nlohmann::json out;
+  // The theory's inputs, so a collected summary alone is enough for `sid fit` (eq. 11 per run).
+  out["inputs"] = {{"youngs_modulus_Pa", p.youngs_modulus},
+                   {"poisson_ratio", p.poisson_ratio},
+                   {"density_kg_per_m3", p.density},
+                   {"radius_m", R},
+                   {"v0_m_per_s", p.piston_velocity},
+                   {"gravity_m_per_s2", p.gravity},
+                   {"friction", p.friction},
+                   {"cohesion_energy_density_Pa", p.cohesion_energy_density},
+                   {"phi0", p.packing_fraction}};
   if (!theory::validate(p).empty() || p.gravity <= 0) {
     out["theory"] = {{"skipped", "the theory needs g > 0 and the paper's parameter ranges"}};
     return out;
@@ -92,6 +102,14 @@ nlohmann::json assess_impact(const RunConfig& cfg, const nlohmann::json& results
                    {"z_LD", solution_json(pr.z_LD, R)},
                    {"R_c", solution_json(pr.R_c, R)},
                    {"delta_0_per_row", rows}};
+  // The C_1 that the paper's F_m rule implies on this run (eq. 12 is linear in C_1).
+  if (sensors.is_object() && sensors.contains("paper_wavefront") && pr.F_m3d > 0) {
+    nlohmann::json c1;
+    for (const char* which : {"this_bed", "paper_bed"})
+      if (const auto& w = sensors["paper_wavefront"][which]; w.contains("F_m_N"))
+        c1[which] = w["F_m_N"].get<double>() / pr.F_m3d * theory::kScalingCoefficient;
+    out["theory"]["C_1_from_paper_F_m"] = c1;
+  }
   // Validity lines.
   nlohmann::json v = nlohmann::json::array();
   const double dt_ratio = cfg.sim.dt / pr.tau_c;
