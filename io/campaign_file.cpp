@@ -2,8 +2,11 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -36,7 +39,20 @@ std::string need_string(const std::string& file, const toml::table& t, const std
   return n->value<std::string>().value();
 }
 
+// The TOML text of a swept value; floats in their shortest exact form (5e7, 0.1), not 17 digits.
 std::string value_text(const toml::node& n) {
+  if (const auto* f = n.as_floating_point()) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, f->get());
+    std::string s(buf, r.ptr);
+    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // stays a float in TOML
+    return s;
+  }
+  if (const toml::array* a = n.as_array()) {
+    std::string s = "[";
+    for (std::size_t k = 0; k < a->size(); ++k) s += (k ? ", " : "") + value_text((*a)[k]);
+    return s + "]";
+  }
   std::ostringstream o;
   n.visit([&](const auto& v) { o << toml::toml_formatter{v}; });
   return o.str();
@@ -115,6 +131,23 @@ void read_slurm(const std::string& file, const toml::table* t, SlurmSettings& s)
   }
 }
 
+void read_cadence(const std::string& file, const toml::table* t, CampaignSpec& c) {
+  if (!t) return;
+  const std::vector<std::string>& keys = cadence_keys();
+  for (const auto& [k, v] : *t) {
+    const std::string key(k.str());
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      std::string list;
+      for (const std::string& x : keys) list += (list.empty() ? "" : ", ") + x;
+      throw ConfigError(at(file, v) + ": [cadence] " + key + ": not an output interval (one of " + list +
+                        ")");
+    }
+    if (!v.is_integer() || v.value<std::int64_t>().value() < 1)
+      throw ConfigError(at(file, v) + ": [cadence] " + key + ": expected a whole number of steps >= 1");
+    c.cadence.emplace_back(key, static_cast<std::uint64_t>(v.value<std::int64_t>().value()));
+  }
+}
+
 std::string existing(const std::string& file, const std::string& base, const std::string& key) {
   const fs::path p = fs::absolute(fs::path(file).parent_path() / base).lexically_normal();
   if (!fs::exists(p)) throw ConfigError(file + ": [campaign] " + key + ": file not found: " + p.string());
@@ -160,13 +193,28 @@ CampaignSpec load_campaign(const std::string& path) {
   }
   CampaignSpec c;
   c.path = path;
-  only_keys(path, root, "campaign file", {"campaign", "slurm", "sweep"});
+  only_keys(path, root, "campaign file", {"campaign", "slurm", "sweep", "cadence"});
   const toml::table* t = root["campaign"].as_table();
   if (!t) throw ConfigError(path + ": [campaign] table required (name, run, bed)");
   read_campaign_table(path, *t, c);
   read_slurm(path, root["slurm"].as_table(), c.slurm);
   read_sweeps(path, root.get("sweep"), c);
+  read_cadence(path, root["cadence"].as_table(), c);
+  for (const SweepBlock& b : c.sweeps)  // a swept interval and a scaled one would fight over the key
+    for (const auto* lists : {&b.product, &b.zip})
+      for (const auto& kv : *lists)
+        for (const auto& [key, steps] : c.cadence)
+          if (kv.first == key)
+            throw ConfigError(path + ":" + std::to_string(b.line) + ": " + key +
+                              " is both swept and in [cadence]: give it in one place");
   return c;
+}
+
+const std::vector<std::string>& cadence_keys() {
+  static const std::vector<std::string> keys = {"run.dump_every",       "run.snapshot_every",
+                                                "run.checkpoint_every", "run.thermo_every",
+                                                "post.every",           "sensors.every"};
+  return keys;
 }
 
 namespace {
@@ -220,6 +268,58 @@ std::string configured_toml(const std::string& base, const RunPoint& assign, con
   return o.str();
 }
 
+namespace {
+
+// Gravity as its magnitude along -z (a number g, or [0, 0, -g]); -1 for any other vector.
+double gravity_magnitude(const toml::node& n) {
+  if (auto v = n.value<double>()) return std::abs(*v);
+  const toml::array* a = n.as_array();
+  if (!a || a->size() != 3 || (*a)[0].value_or(1.0) != 0 || (*a)[1].value_or(1.0) != 0) return -1;
+  return std::abs((*a)[2].value_or(0.0));
+}
+
+bool same_value(const toml::node& x, const toml::node& y) {
+  const auto nx = x.value<double>(), ny = y.value<double>();
+  if (nx && ny && (x.is_number() && y.is_number()))
+    return std::abs(*nx - *ny) <= 1e-12 * std::max(std::abs(*nx), std::abs(*ny));
+  const toml::array *ax = x.as_array(), *ay = y.as_array();
+  if (ax && ay) {
+    if (ax->size() != ay->size()) return false;
+    for (std::size_t k = 0; k < ax->size(); ++k)
+      if (!same_value((*ax)[k], (*ay)[k])) return false;
+    return true;
+  }
+  if (x.is_string() && y.is_string()) return x.value<std::string>() == y.value<std::string>();
+  return false;
+}
+
+}  // namespace
+
+std::function<bool(const Assignment&)> base_value_test(const std::string& base) {
+  auto root = std::make_shared<toml::table>(toml::parse_file(base));
+  return [root](const Assignment& a) {
+    const std::vector<std::string> p = split_key(a.key);
+    const toml::table parsed = toml::parse("v = " + a.value);
+    const toml::node& want = *parsed.get("v");
+    const toml::node* have =
+        p.size() == 3 ? (*root)[p[0]][std::stoul(p[1])][p[2]].node() : (*root)[p[0]][p[1]].node();
+    toml::table fallback;
+    if (!have) {
+      const SchemaEntry* e = find_schema(p.front(), p.back());
+      if (!e) return false;
+      if (e->type == "string") return want.value<std::string>() == e->fallback;
+      try {
+        fallback = toml::parse("v = " + e->fallback);
+      } catch (const toml::parse_error&) {
+        return false;  // a described default ("from the preset"): not a value to compare
+      }
+      have = fallback.get("v");
+    }
+    if (a.key == "domain.gravity") return gravity_magnitude(*have) == gravity_magnitude(want);
+    return same_value(*have, want);
+  };
+}
+
 ConfigFigures config_figures(const std::string& toml_text) {
   const toml::table t = toml::parse(toml_text);
   ConfigFigures f;
@@ -232,6 +332,17 @@ ConfigFigures config_figures(const std::string& toml_text) {
     f.g = std::abs((*g)[2].value_or(-f.g));
   else
     f.g = std::abs(t["domain"]["gravity"].value_or(f.g));
+  const char* axes[3] = {"length", "width", "height"};
+  for (int k = 0; k < 3; ++k) f.size_m[k] = t["domain"][axes[k]].value_or(0.0);
+  f.youngs_modulus = t["species"][0]["youngs_modulus"].value_or(f.youngs_modulus);
+  f.poisson_ratio = t["species"][0]["poisson_ratio"].value_or(f.poisson_ratio);
+  f.density = t["species"][0]["density"].value_or(f.density);
+  if (const toml::array* sp = t["species"].as_array())
+    for (const toml::node& e : *sp)
+      if (const toml::table* st = e.as_table()) f.radii.push_back((*st)["radius"].value_or(1.25e-3));
+  if (const toml::array* fr = t["prepare"]["fractions"].as_array())
+    for (const toml::node& e : *fr) f.fractions.push_back(e.value<double>().value_or(0.0));
+  f.pitch = t["sensors"]["pitch"].value_or(0.0);
   f.dt = t["run"]["timestep"].value_or(f.dt);
   f.steps = t["run"]["steps"].value_or<std::uint64_t>(0);
   f.dump_every = t["run"]["dump_every"].value_or<std::uint64_t>(0);
