@@ -43,6 +43,9 @@ ap.add_argument("--speeds", default="1,3.16227766,5.62341325,7.49894209,10")
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--until", choices=("front", "driver"), default="front",
                 help="end each run when the front (default) or the floor driver has crossed the channel")
+ap.add_argument("--margin", type=float, default=1.0,
+                help="--until front: end at margin x L / max(v0, c0) (the front past the middle half and the "
+                     "paper's columns, before the end wall's reflection returns)")
 ap.add_argument("--region", default="", help="columns x/R lo,hi of the F_m mean (default: the middle half)")
 ap.add_argument("--reuse-bed", action="store_true", help="keep WORKDIR/bed if it is there (development)")
 a = ap.parse_args()
@@ -85,7 +88,7 @@ def impact(v0):
     dt = DT_OVER_TAU_C * pred[v0]["tau_c"]  # tau_c (eq. 8) at this v0: ~ v0^(-1/5)
     # The front crossing the channel, with margin: it runs at about max(v0, c0) (c_p ~ v0 above c0, ~c0 below;
     # the paper's c_p 7.06 m/s at v0 = 1 m/s, c0 7.35); F_m is read as the wave passes, no need for the landing.
-    t_end = 1.3 * a.length * R / max(v0, c0_bed) if a.until == "front" else 1.1 * a.length * R / v0
+    t_end = a.margin * a.length * R / max(v0, c0_bed) if a.until == "front" else 1.1 * a.length * R / v0
     if not os.path.exists(f"{name}/sensors.h5"):
         open(name + ".toml", "w").write(MATERIAL + f'[run]\ninitial = "bed/bed.h5"\ntimestep = {dt!r}\n'
                                         f'progress_seconds = 60\n[impact]\nv0 = {v0}\nmax_time = {t_end!r}\n')

@@ -48,7 +48,7 @@ trap teardown EXIT
 trap 'exit 130' INT TERM
 
 rm -rf "$D"
-mkdir -p "$D"/munge "$D"/state "$D"/spool "$D"/log
+mkdir -p "$D"/munge "$D"/state "$D"/spool "$D"/log "$D"/tmp
 chmod 0711 "$D" "$D"/munge  # munged wants its socket directory searchable, not writable, by others
 dd if=/dev/urandom of="$D/munge/munge.key" bs=1024 count=1 status=none
 chmod 0400 "$D/munge/munge.key"
@@ -78,6 +78,9 @@ AuthInfo=socket=$D/munge/socket
 CredType=cred/munge
 StateSaveLocation=$D/state
 SlurmdSpoolDir=$D/spool
+# Per-cluster TmpFS: the PMIx plugin makes its per-job spmix_appdir_<uid>_<job> there, and every test
+# cluster numbers its jobs from 1 (a shared /tmp made parallel clusters collide).
+TmpFS=$D/tmp
 SlurmctldPidFile=$D/slurmctld.pid
 SlurmdPidFile=$D/slurmd.pid
 SlurmctldLogFile=$D/log/slurmctld.log
