@@ -154,6 +154,7 @@ void write_run_summary(const fs::path& dir, const RunConfig& cfg, const std::str
   for (int ph = 0; ph < static_cast<int>(Phase::kCount); ++ph)
     phases[phase_name(static_cast<Phase>(ph))] = cm.max_all(sim.timers().seconds[ph]);
   const double wall = runner.process_wall_seconds();
+  const double cpu = cm.max_all(runner.process_cpu_seconds());
   nlohmann::json j = {
       {"sid_version", "0.1.0"},
       {"config", fs::absolute(config_path).string()},
@@ -171,6 +172,8 @@ void write_run_summary(const fs::path& dir, const RunConfig& cfg, const std::str
       {"simulated_time_s", c.time},
       {"wall_time_s", wall},
       {"particle_steps_per_second", wall > 0 ? runner.particle_steps() / wall : 0.0},
+      {"cpu_time_s", cpu},  // the slowest rank's CPU seconds in the step loop
+      {"particle_steps_per_cpu_second", cpu > 0 ? runner.particle_steps() / cpu : 0.0},
       {"phase_seconds", phases},
       {"neighbor_rebuilds", c.rebuilds},
       {"lost_particles", global(c.lost)},

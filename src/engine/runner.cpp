@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <stdexcept>
 
 #include "engine/format_duration.h"
@@ -27,11 +28,15 @@ void Runner::every(std::uint64_t every, std::function<void(Simulation&)> action)
 Runner::Outcome Runner::run() {
   const double started = now_seconds();
   last_print_ = started;
-  struct Clock {  // adds this call's stepping time on every way out
+  struct Clock {  // adds this call's stepping time (wall and this process's CPU) on every way out
     Runner& r;
     double t0;
-    ~Clock() { r.process_wall_ += now_seconds() - t0; }
-  } clock{*this, started};
+    std::clock_t c0;
+    ~Clock() {
+      r.process_wall_ += now_seconds() - t0;
+      r.process_cpu_ += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    }
+  } clock{*this, started, std::clock()};
   for (; stage_ < stages_.size(); ++stage_) {
     Stage& st = *stages_[stage_];
     if (!entered_) st.enter(sim_);

@@ -40,6 +40,8 @@ class Runner {
   double wall_seconds() const;                                // stepping time, including that before a resume
   double particle_steps() const { return particle_steps_; }   // stepped by this process
   double process_wall_seconds() const { return process_wall_; }
+  // CPU seconds this process spent stepping: on a shared host, less sensitive to other tenants than the wall.
+  double process_cpu_seconds() const { return process_cpu_; }
   std::uint64_t steps_taken() const { return taken_; }  // by this process
 
  private:
@@ -60,7 +62,7 @@ class Runner {
   std::uint64_t block_ = 0;     // length of the current block, 0 before it starts
   std::uint64_t in_block_ = 0;  // steps done in it
   std::uint64_t taken_ = 0;
-  double particle_steps_ = 0, process_wall_ = 0, wall_before_ = 0, last_print_ = 0;
+  double particle_steps_ = 0, process_wall_ = 0, process_cpu_ = 0, wall_before_ = 0, last_print_ = 0;
 };
 
 }  // namespace sid

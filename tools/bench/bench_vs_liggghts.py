@@ -7,7 +7,9 @@ walls xlo xhi zlo, periodic y, lunar g, dt 1e-6, skin R/2, on NP ranks. Runs alt
 particle-steps per second are compared. LIGGGHTS is timed by its "Loop time" of the timed run (after NWARM
 untimed steps); sid by its step loop (summary.json, excluding read and setup).
 
-usage: bench_vs_liggghts.py [--bed FILE] [--steps N] [--warm N] [--repeats K] [--np P] [--out DIR]"""
+Also records every run's maximum resident set (the process tree's largest) and the rates per CPU second.
+
+usage: bench_vs_liggghts.py [--bed FILE] [--steps N] [--warm N] [--repeats K] [--np P] [--out DIR] [--sid-only]"""
 import argparse
 import json
 import os
@@ -30,6 +32,7 @@ ap.add_argument("--sid", default=os.path.join(ROOT, "build", "bin", "sid"))
 ap.add_argument("--out", default=os.path.join(ROOT, "runs", "bench"))
 ap.add_argument("--wave", type=float, default=0.0,
                 help="piston-impact run: freeze the floor raft z < 2 mm and launch x < 2R at this speed (m/s)")
+ap.add_argument("--sid-only", action="store_true", help="run sid alone (no LIGGGHTS runs, no ratio)")
 a = ap.parse_args()
 bed = os.path.abspath(a.bed)
 if not os.path.exists(bed):
@@ -81,6 +84,16 @@ timestep        1.0e-6""")
     open(deck, "w").write(text)
 
 
+def run_measured(cmd, **kw):
+    """Runs cmd to completion; returns its maximum resident set in kB (largest of the process tree)."""
+    proc = subprocess.Popen(cmd, **kw)
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    if proc.returncode != 0:
+        raise subprocess.CalledProcessError(proc.returncode, cmd)
+    return usage.ru_maxrss
+
+
 def run_liggghts(k):
     d = os.path.join(a.out, f"liggghts_{k}")
     os.makedirs(d, exist_ok=True)
@@ -88,30 +101,39 @@ def run_liggghts(k):
     cmd = mpirun + ["liggghts", "-in", deck, "-var", "data", bed,
                     "-var", "nsteps", str(a.steps), "-var", "nwarm", str(a.warm), "-log", "log.bench",
                     "-screen", "none"]
-    subprocess.run(cmd, cwd=d, env=env, check=True)
-    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms",
-                       open(os.path.join(d, "log.bench")).read())
+    rss = run_measured(cmd, cwd=d, env=env)
+    log = open(os.path.join(d, "log.bench")).read()
+    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", log)
+    cpu_use = re.findall(r"([0-9.]+)% CPU use with", log)  # CPU time / loop time of each run, per rank
     t, n, natoms = loops[1]
-    return int(natoms) * int(n) / float(t), int(natoms)
+    rate = int(natoms) * int(n) / float(t)
+    return rate, int(natoms), rss, rate / (float(cpu_use[1]) / 100) if len(cpu_use) > 1 else 0.0
 
 
 def run_sid(k):
     d = os.path.join(a.out, f"sid_{k}")
-    subprocess.run(mpirun + [a.sid, "run", cfg, "-o", d, "-q"], env=env, check=True)
+    rss = run_measured(mpirun + [a.sid, "run", cfg, "-o", d, "-q", "--overwrite"], env=env)
     s = json.load(open(os.path.join(d, "summary.json")))
-    return s["particle_steps_per_second"], s["particles_initial"]
+    return s["particle_steps_per_second"], s["particles_initial"], rss, s.get("particle_steps_per_cpu_second", 0.0)
 
 
-lig, sid = [], []
+# Rates are particle-steps per second of wall time; the *_cpu rates per CPU second of the step loop (the slowest
+# rank's for sid, LIGGGHTS' "% CPU use"), which other tenants of a shared host disturb less.
+runs = {"liggghts": [], "sid": [], "liggghts_rss_kB": [], "sid_rss_kB": [], "liggghts_cpu": [], "sid_cpu": []}
 for k in range(a.repeats):
-    r, n = run_liggghts(k)
-    lig.append(r)
-    q, m = run_sid(k)
-    sid.append(q)
-    print(f"run {k + 1}/{a.repeats}: LIGGGHTS {r / 1e6:.3f} M particle-steps/s, sid {q / 1e6:.3f} M "
-          f"({n} particles, {a.steps} steps, {a.np} rank(s))", flush=True)
-ml, ms = statistics.median(lig), statistics.median(sid)
-print(f"median: LIGGGHTS {ml / 1e6:.3f} M particle-steps/s, sid {ms / 1e6:.3f} M; ratio sid/LIGGGHTS = "
-      f"{ms / ml:.2f} (per core: {ms / ml:.2f} at equal ranks)")
-json.dump({"bed": bed, "particles": n, "steps": a.steps, "ranks": a.np, "wave_speed": a.wave, "liggghts": lig, "sid": sid,
-           "ratio": ms / ml}, open(os.path.join(a.out, "bench.json"), "w"), indent=2)
+    if not a.sid_only:
+        r, n, rss, cpu = run_liggghts(k)
+        runs["liggghts"].append(r), runs["liggghts_rss_kB"].append(rss), runs["liggghts_cpu"].append(cpu)
+    q, n, rss, cpu = run_sid(k)
+    runs["sid"].append(q), runs["sid_rss_kB"].append(rss), runs["sid_cpu"].append(cpu)
+    lig = f"LIGGGHTS {runs['liggghts'][-1] / 1e6:.3f} M particle-steps/s, " if runs["liggghts"] else ""
+    print(f"run {k + 1}/{a.repeats}: {lig}sid {q / 1e6:.3f} M ({n} particles, {a.steps} steps, {a.np} rank(s))",
+          flush=True)
+med = {key: statistics.median(v) if v else 0.0 for key, v in runs.items()}
+ratio = med["sid"] / med["liggghts"] if med["liggghts"] else 0.0
+ratio_cpu = med["sid_cpu"] / med["liggghts_cpu"] if med["liggghts_cpu"] and med["sid_cpu"] else 0.0
+print(f"median: LIGGGHTS {med['liggghts'] / 1e6:.3f} M particle-steps/s, sid {med['sid'] / 1e6:.3f} M; ratio "
+      f"sid/LIGGGHTS = {ratio:.2f} (per CPU second: {ratio_cpu:.2f}); max RSS sid {med['sid_rss_kB'] / 1e3:.0f} MB, "
+      f"LIGGGHTS {med['liggghts_rss_kB'] / 1e3:.0f} MB")
+json.dump(dict(runs, bed=bed, particles=n, steps=a.steps, ranks=a.np, wave_speed=a.wave, ratio=ratio,
+               ratio_cpu=ratio_cpu, medians=med), open(os.path.join(a.out, "bench.json"), "w"), indent=2)
