@@ -32,6 +32,10 @@ void export_liggghts(const std::string& dir, const RunConfig& cfg, const Simulat
       ++n_frozen;
     }
   }
+  // sid's top is open (no wall): a grain may sit above the domain's top, which LIGGGHTS' read_data refuses
+  // ("Did not assign all atoms correctly"); the written box holds every grain.
+  if (!d.periodic[2])
+    for (std::size_t i = 0; i < s.n_owned(); ++i) data.hi[2] = std::max(data.hi[2], s.x[i][2] + s.radius[i]);
   std::sort(data.atoms.begin(), data.atoms.end(),
             [](const DataAtom& a, const DataAtom& b) { return a.id < b.id; });
   write_liggghts_data((fs::path(dir) / "bed.data").string(), data, "exported by sid export-liggghts");

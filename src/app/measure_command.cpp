@@ -76,10 +76,14 @@ int measure(const MeasureOptions& o) {
 
   // The first frame is the origin: the grid over the bed at the start, and the t = 0 sample.
   const GrainFrame origin = read_post_pair(o.dumps, steps.front(), axes);
-  SensorSettings set = *cfg.sensors;  // the paper-cadence maxima at the in-situ grid's interval
-  if (set.paper_interval_s <= 0)
+  // The paper-cadence maxima at the in-situ grid's interval: its wave speed from the bed's box (the frame's).
+  SensorSettings set = *cfg.sensors;
+  if (set.paper_interval_s <= 0) {
+    SimulationSettings bed = cfg.sim;
+    bed.domain.lo = origin.lo, bed.domain.hi = origin.hi;
     set.paper_interval_s =
-        sensor_pitch(set, base.radius) / (2.0 * impact_wave_speed(*cfg.impact, cfg.species, cfg.sim));
+        sensor_pitch(set, base.radius) / (2.0 * impact_wave_speed(*cfg.impact, cfg.species, bed));
+  }
   FrameSensors sensors(origin, set, base.radius, impact_sensor_quanta(base, cfg.impact->v0), every, dt);
   std::size_t from_positions = 0;
   for (std::size_t k = 0; k < steps.size(); ++k) {

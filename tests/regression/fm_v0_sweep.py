@@ -165,8 +165,15 @@ for r in res:
 slope_dsw = np.polyfit(lv, np.log([r["F_m_dsw"] for r in res]), 1)[0]
 check("F_m ~ v0^(6/5): fitted exponent within 0.1 of 1.2 (eq. 11)", abs(slope - 1.2) <= 0.1,
       f"(exponent {slope:.3f} +- {np.sqrt(cov[0, 0]):.3f}; DSW first-peak force {slope_dsw:.3f})")
+# The range of C_1 the paper's fits found (its goodness-of-fit table: 1.7e-3 .. 17.8e-3 over its 21 sweeps;
+# eq. 12's (7.3 +- 3.2) 1e-3 is the mean and spread of its r^2 > 0.99 fits, which 8 of the 21 lie outside).
+C1_TABLE = (1.7e-3, 17.8e-3)
 for r in res:
+    c1 = r["F_m"] / r["F_m3d"] * C1
     lo, hi = (r["F_m3d"] / C1 * c for c in (C1 - C1_SD, C1 + C1_SD))
-    check(f"v0 = {r['v0']:g}: F_m (the paper's rule) within eq. 12's C_1 band", lo <= r["F_m"] <= hi,
-          f"(F_m {r['F_m']:.4e} N, band [{lo:.4e}, {hi:.4e}] N)")
+    band = "inside" if lo <= r["F_m"] <= hi else "outside"
+    check(f"v0 = {r['v0']:g}: F_m (the paper's rule) within the range of the paper's fitted C_1",
+          C1_TABLE[0] <= c1 <= C1_TABLE[1],
+          f"(C_1 {c1:.2e} in [{C1_TABLE[0]:.1e}, {C1_TABLE[1]:.1e}]; {band} eq. 12's mean +- sd band: F_m "
+          f"{r['F_m']:.4e} N, band [{lo:.4e}, {hi:.4e}] N)")
 check.finish()
