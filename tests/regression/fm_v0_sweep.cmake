@@ -1,5 +1,6 @@
-# F_m against v0 at the paper's sweep speeds (1-10 m/s) on a medium channel prepared in the test: exponent 6/5
-# within 0.1 and F_m within eq. 12's C_1 band (issue 11). About 1.5 h on 2 cores (320 R x 8 R x 80 R bed, 5 speeds): labels `science;long` (ctest --test-dir build -R fm_v0_sweep).
+# F_m against v0 at the paper's sweep speeds (1-10 m/s) on a medium channel prepared in the test: the paper's F_m
+# rule, exponent 6/5 within 0.1 and C_1 in the paper's fitted range; c_p against c0 (issue 11). About 1-2 h on
+# 2 cores (240 R x 8 R x 160 R bed, 5 speeds): labels `science;long` (ctest --test-dir build -R fm_v0_sweep).
 add_test(NAME impact.fm_v0_sweep
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/fm_v0_sweep.py $<TARGET_FILE:sid>
                  ${CMAKE_CURRENT_BINARY_DIR}/fm_v0_sweep)

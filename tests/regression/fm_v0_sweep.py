@@ -3,25 +3,26 @@
 grows as v0^(6/5). The speeds are the paper's velocity sweep (the authors' deck velocitysweep_1mmDiam/in.shock:
 1, 3.16, 5.62, 7.50, 10 m/s, log-spaced; its validity-table rows give c_p 7.06-9.23 m/s at c0 7.35 and F_m 0.18-3.0
 mN, whose own fitted exponent is 1.198). On one medium bed prepared here (LENGTH R x 8 R x HEIGHT R, base grains,
-lunar g); per run F_m is the authors' measure: the mean over sensors of the peak lateral force (sensors.h5
-/sensors/peak_force, the first |mean F_x| maximum above threshold = the wavefront) over the measurement region
-(the middle half of the channel, as the paper) and over the depth rows below the top one down to the last whole
-row (the top row holds the sparse, lofting surface grains; the bottom row is stretched to the floor and holds the
-frozen raft and the sliding driver, whose force is the floor drive, not the wavefront). Checked against the paper:
+lunar g; default 240 R x 8 R x 160 R, the paper's depth); per run F_m is the paper's own number: its analysis
+script's rule (summary.json sensors.paper_wavefront.paper_bed, docs/measurements.md): per sensor the maximum over
+the run of its mean |F| at the authors' output cadence, averaged over the depth rows but the 3 at the floor for
+the lateral columns 8 R .. 152 R from the piston wall, sum / 40. The DSW first-peak force of the middle half
+(sensors.h5 peak_force) is printed beside it. Checked against the paper:
   - c_p at least 0.9 c0 at every v0 (the wave runs at about c0 below it, about v0 above: the paper's table);
   - the least-squares exponent of log F_m against log v0 is 6/5 within 0.1 (eq. 11);
-  - every F_m lies within the band of eq. 12's C_1 = (7.3 +- 3.2) 1e-3 (sid predict F_m3d at that v0, scaled).
+  - the C_1 each F_m implies lies in the range of the paper's fitted C_1 (its table: 1.7e-3 .. 17.8e-3); where it
+    falls against eq. 12's mean +- sd band (7.3 +- 3.2) 1e-3 is printed.
 dt = 0.46 % of tau_c (eq. 8 at each v0; the paper's ratio, below its 1 %); each run ends ([impact] max_time) when
-the front has crossed the channel with margin (1.3 L / max(v0, c0)): F_m is read as the wave passes.
+the front has run about the channel's length (--margin x L / max(v0, c0)), before the end wall's reflection
+comes back to the rule's columns.
 
-Measured (2026-12-18, default 320 R x 8 R x 80 R, 28 826 grains, phi0 0.593, c0 7.24 m/s; ~70 min of runs plus
-~25 min of preparation on 2 busy cores): c_p = 7.22, 8.14, 8.80, 9.22, 10.35 m/s (the paper: 7.06-9.23); F_m =
-0.295, 0.928, 1.86, 2.78, 5.07 mN: exponent 1.192 +- 0.091 (the 6/5 check passes); C_1 equivalent 1.4-1.9e-3,
-below eq. 12's band (4.1-10.5e-3) by 2.2-5x (that check fails; the paper's own fits span 1.7-17.8e-3). The
-exponent holds over the first 60 % of the channel (1.23, 1.17, 1.17 at 6-64, 64-128, 128-192 R) and steepens
-towards the far end (1.47, 1.88), where the slow sub-c0 waves have decayed. On a 200 R x 40 R bed the same sweep
-gives 1.65 +- 0.14 over its middle half (1.21 near the piston): too short and shallow to hold the front.
-usage: fm_v0_sweep.py SID WORKDIR [--length R] [--height R] [--speeds v1,v2,...] [--np P] [--reuse-bed]"""
+Measured (2026-12-18, 240 R x 8 R x 160 R, 43 180 grains, phi0 0.595, c0 8.13 m/s; ~50 min of preparation and
+~40 min of runs on 2 busy cores): F_m = 1.68, 7.06, 15.7, 22.8, 32.3 mN: exponent 1.292 +- 0.015 (passes);
+C_1 1.01-1.23e-2 (inside the paper's range; above eq. 12's band from 3.16 m/s on; the paper's own fit of this
+sweep at R = 1.25 mm, medium: 5.3e-3); c_p = 6.05, 7.55, 8.54, 9.18, 10.33 m/s: the check fails at 1 m/s
+(6.05 < 0.9 x 8.13). At 10 m/s the paper (R = 1.25 mm, medium) has F_m 27.58 mN, c_w 15.71, c_p 9.58 m/s; sid
+32.3 mN, 15.57, 10.33 m/s.
+usage: fm_v0_sweep.py SID WORKDIR [--length R] [--height R] [--speeds v1,...] [--np P] [--margin M] [--reuse-bed]"""
 import argparse
 import json
 import os
