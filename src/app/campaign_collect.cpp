@@ -53,13 +53,6 @@ void flatten(const nlohmann::json& j, const std::string& prefix, std::map<std::s
   }
 }
 
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 }  // namespace
 
 int collect_campaign(const fs::path& dir, std::ostream& os) {
@@ -112,6 +105,13 @@ int collect_campaign(const fs::path& dir, std::ostream& os) {
   os << "sid campaign: collected " << with_results << " of " << rows.size() << " runs into "
      << (dir / "results.csv").string() << " and results.json\n";
   return with_results;
+}
+
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
 }
 
 }  // namespace sid

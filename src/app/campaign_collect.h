@@ -2,6 +2,7 @@
 // `sid campaign status` and `collect`: the state of every task, and the runs' summaries in one table.
 #include <filesystem>
 #include <ostream>
+#include <string>
 
 namespace sid {
 
@@ -13,5 +14,8 @@ int campaign_status(const std::filesystem::path& dir, std::ostream& os);
 // the run's counters, [impact], sensors, dilation and assessment values, dotted names) and DIR/results.json
 // (the same runs with their whole summaries). Returns the number of runs with results.
 int collect_campaign(const std::filesystem::path& dir, std::ostream& os);
+
+// A CSV cell: quoted (quotes doubled) when it holds a comma, a quote or a newline.
+std::string csv_cell(const std::string& s);
 
 }  // namespace sid

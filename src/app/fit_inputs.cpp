@@ -124,7 +124,7 @@ std::string bed_preset(const fs::path& dir, const nlohmann::json& beds, std::str
 FitInputs read_fit_inputs(const fs::path& path, ForcePick pick) {
   FitInputs in;
   in.source = path.string();
-  in.force = force_key(pick) + ".mean";
+  in.force = force_key(pick) + (pick == ForcePick::kPaper ? "" : ".mean");  // the paper's rule is one number
   const bool collected = fs::is_regular_file(path);
   in.dir = fs::absolute(collected ? path.parent_path() : path);
   const nlohmann::json plan = collected ? read_json(path) : read_campaign_json(in.dir);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "app/campaign_collect.h"
 #include "app/fit_command.h"
 
 namespace sid {
@@ -52,13 +53,6 @@ std::string left_out_text(const nlohmann::json& left) {
   for (const auto& l : left)
     s += (s.empty() ? "" : "; ") + l["run"].get<std::string>() + ": " + l["reason"].get<std::string>();
   return s;
-}
-
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 }  // namespace
