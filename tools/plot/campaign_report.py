@@ -119,7 +119,7 @@ def fm_vs_key(key):
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(key)
-        ax.set_ylabel("F_m (mN), region mean +- sd")
+        ax.set_ylabel(f"F_m (mN): {FIT.get('force', 'F_m')}")
         ax.legend(fontsize=7)
     ax.set_title(f"F_m vs {key}")
     return save(fig, f"fm_vs_{slug(key)}.png")
@@ -322,7 +322,8 @@ def fit_table_md():
     return "\n".join(rows)
 
 
-COLLECT_COLUMNS = [("F_m (mN)", "sensors.region.F_m_N.mean", 1e3), ("c_p (m/s)", "sensors.c_p_over_rows.mean", 1),
+COLLECT_COLUMNS = [("F_m, paper's rule (mN)", "sensors.paper_wavefront.paper_bed.F_m_N", 1e3),
+                   ("F_m, DSW region (mN)", "sensors.region.F_m_N.mean", 1e3), ("c_p (m/s)", "sensors.c_p_over_rows.mean", 1),
                    ("front (m/s)", "impact.front_speed_m_per_s", 1), ("%drho mean", "dilation.mean_percent_change", 1),
                    ("dz (% R)", "dilation.height_change.dz_percent_of_R.mean", 1),
                    ("z_SD / R", "dilation.z_SD_over_R", 1), ("z_LD / R", "assessment.theory.z_LD.value_over_R", 1),
