@@ -6,7 +6,7 @@ and each run's out/sensors.h5; writes into OUT:
                       the free power law and a line of the slope eq. 11 expects
   fm_vs_depth.png     F_m per depth row over the measurement region (sensors.h5 peak_force), one line per run
   blast_loading.png   delta_m / delta_0 against x / R per run, with its BL end
-  dilation.png        %drho(z) per run (no LCS reference curve: sid's theory module has none)
+  dilation.png        %drho(z) per run with the LCS reference curve (tools/plot/lcs_reference.py)
   dz_vs_params.png    the surface rise dz (% of R) against each swept key
   zsd_vs_zld.png      measured z_SD against eq. 12's z_LD (the prediction-vs-comparison table)
   report.md           the figures, the fit table and the collected results
@@ -25,6 +25,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lcs_reference  # noqa: E402
 
 DIR, OUT = sys.argv[1], sys.argv[2]
 os.makedirs(OUT, exist_ok=True)
@@ -206,8 +209,6 @@ def dilation():
             missing.append(f"{r['id']}: no dilation profile")
             continue
         ax.plot(d["percent_change"], d["depth_mid_over_R"], "o-", ms=4, label=label(r))
-    NOTES.append("%drho(z): no LCS reference curve is drawn: sid's theory module (src/theory) has no LCS "
-                 "density profile (Bandfield et al. 2014)")
     if missing:
         NOTES.append("Dilation: " + "; ".join(missing))
     if len(missing) == len(RUNS):
@@ -218,7 +219,11 @@ def dilation():
         ax.invert_yaxis()
         ax.set_xlabel("%drho (negative: dilated; dotted: -1 %, z_SD's threshold)")
         ax.set_ylabel("depth z / R")
-        ax.legend(fontsize=7, title="no LCS reference (not in src/theory)", title_fontsize=7)
+        top = max(max(get(SUMMARY[r["id"]], "dilation")["depth_mid_over_R"] or [0]) for r in RUNS
+                  if get(SUMMARY[r["id"]], "dilation") and get(SUMMARY[r["id"]], "dilation").get("depth_mid_over_R"))
+        zr, pc = lcs_reference.curve_over_R(top)
+        ax.plot(pc, zr, "k-", lw=1.5, label="LCS expected (H-parameter profiles, z / R at R = 250 um)")
+        ax.legend(fontsize=7)
     ax.set_title("Bulk density change vs depth")
     return save(fig, "dilation.png")
 

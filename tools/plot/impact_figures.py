@@ -18,6 +18,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lcs_reference  # noqa: E402
+
 run, out = sys.argv[1], sys.argv[2]
 os.makedirs(out, exist_ok=True)
 S = json.load(open(os.path.join(run, "summary.json")))
@@ -131,6 +134,8 @@ if dil:
     a2.plot(dil["percent_change"], dil["depth_mid_over_R"], "o-")
     a2.axvline(-1, color="0.6", ls=":", label="1 % dilated")
     a2.axvline(0, color="k", lw=0.8)
+    zr, pc = lcs_reference.curve_over_R(max(dil["depth_mid_over_R"] or [0]))
+    a2.plot(pc, zr, "k-", lw=1.2, label="LCS expected (z / R at R = 250 um)")
     z = dil["z_SD_over_R"]
     if not isinstance(z, str) and z > 0:
         a2.axhline(z, color="r", ls="--", label=f"z_SD = {z:.0f} R")
