@@ -8,6 +8,7 @@
 #include "app/campaign_setup.h"
 #include "app/campaign_submit.h"
 #include "app/campaign_task.h"
+#include "app/serial_errors.h"
 #include "io/campaign_file.h"
 #include "io/config.h"
 
@@ -66,7 +67,7 @@ int campaign_main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  try {
+  return run_serial_command("sid campaign", [&] {
     if (*plan || *submit) {
       const CampaignSpec spec = load_campaign(o.file);
       const fs::path dir = campaign_dir(o, spec);
@@ -81,13 +82,7 @@ int campaign_main(int argc, char** argv) {
     if (*status) return campaign_status(dir, std::cout) ? 1 : 0;
     if (*collect) return collect_campaign(dir, std::cout) > 0 ? 0 : 1;
     return run_campaign_task(dir, o.id, o.launcher);
-  } catch (const ConfigError& e) {
-    std::cerr << "sid campaign: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "sid campaign: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace sid

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/serial_errors.h"
 #include "campaign/fit_scaling.h"
 #include "campaign/fit_sweeps.h"
 #include "io/config.h"
@@ -173,7 +174,7 @@ int fit_main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  try {
+  return run_serial_command("sid fit", [&] {
     const FitInputs in = read_fit_inputs(path, force_pick(force));
     const nlohmann::json fit = fit_campaign(in);
     const std::string text = format == "json"  ? fit.dump(2) + "\n"
@@ -188,13 +189,7 @@ int fit_main(int argc, char** argv) {
                                  [](const nlohmann::json& s) { return s["fit"].is_object(); });
     if (!any) std::cerr << "sid fit: no sweep of " << path << " could be fitted (see the table's notes)\n";
     return any ? 0 : 1;
-  } catch (const ConfigError& e) {
-    std::cerr << "sid fit: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "sid fit: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace sid

@@ -12,6 +12,7 @@
 
 #include "app/campaign_collect.h"
 #include "app/fit_command.h"
+#include "app/serial_errors.h"
 #include "io/config.h"
 #include "io/summary.h"
 
@@ -70,7 +71,7 @@ int report_main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  try {
+  return run_serial_command("sid report", [&] {
     const fs::path d = fs::absolute(dir), o = out.empty() ? d / "report" : fs::absolute(out);
     collect_campaign(d, std::cout);  // results.json: what the figures read
     const nlohmann::json fit = fit_campaign(read_fit_inputs(d, force_pick(force)));
@@ -97,13 +98,7 @@ int report_main(int argc, char** argv) {
     }
     std::cout << "sid report: " << (o / "report.md").string() << "\n";
     return 0;
-  } catch (const ConfigError& e) {
-    std::cerr << "sid report: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "sid report: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace sid
