@@ -78,12 +78,10 @@ int measure(const MeasureOptions& o) {
   const GrainFrame origin = read_post_pair(o.dumps, steps.front(), axes);
   // The paper-cadence maxima at the in-situ grid's interval: its wave speed from the bed's box (the frame's).
   SensorSettings set = *cfg.sensors;
-  if (set.paper_interval_s <= 0) {
-    SimulationSettings bed = cfg.sim;
-    bed.domain.lo = origin.lo, bed.domain.hi = origin.hi;
-    set.paper_interval_s =
-        sensor_pitch(set, base.radius) / (2.0 * impact_wave_speed(*cfg.impact, cfg.species, bed));
-  }
+  SimulationSettings bed = cfg.sim;
+  bed.domain.lo = origin.lo, bed.domain.hi = origin.hi;
+  set.paper_interval_s = paper_output_interval(set, sensor_pitch(set, base.radius),
+                                               impact_wave_speed(*cfg.impact, cfg.species, bed));
   FrameSensors sensors(origin, set, base.radius, impact_sensor_quanta(base, cfg.impact->v0), every, dt);
   std::size_t from_positions = 0;
   for (std::size_t k = 0; k < steps.size(); ++k) {

@@ -28,7 +28,7 @@ SensorReducer::SensorReducer(const Simulation& sim, const SensorSettings& set, d
   every_ = set.every > 0 ? set.every : sensor_sampling_steps(pitch, wave_speed, sim.settings().dt);
   root_ = cm.rank() == 0;
   SensorSettings with_paper = set;
-  if (with_paper.paper_interval_s <= 0) with_paper.paper_interval_s = pitch / (2.0 * wave_speed);
+  with_paper.paper_interval_s = paper_output_interval(set, pitch, wave_speed);
   record_ =
       SensorRecord(geo_, with_paper, base_radius, every_, every_ * sim.settings().dt);  // rank 0 feeds it
   t0_ = sim.counters().time;

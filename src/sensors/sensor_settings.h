@@ -38,4 +38,10 @@ inline double sensor_pitch(const SensorSettings& s, double base_radius) {
   return s.pitch > 0 ? s.pitch : 4.0 * base_radius;
 }
 
+// The authors' output interval: the given one, or half the time the wave (at wave_speed) takes to cross a
+// sensor.
+inline double paper_output_interval(const SensorSettings& s, double pitch, double wave_speed) {
+  return s.paper_interval_s > 0 ? s.paper_interval_s : pitch / (2.0 * wave_speed);
+}
+
 }  // namespace sid

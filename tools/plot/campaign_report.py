@@ -202,13 +202,14 @@ def blast_loading():
 
 def dilation():
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    missing = []
+    missing, deepest = [], 0.0
     for r in RUNS:
         d = get(SUMMARY[r["id"]], "dilation")
         if not d or not d.get("percent_change"):
             missing.append(f"{r['id']}: no dilation profile")
             continue
         ax.plot(d["percent_change"], d["depth_mid_over_R"], "o-", ms=4, label=label(r))
+        deepest = max([deepest] + d["depth_mid_over_R"])
     if missing:
         NOTES.append("Dilation: " + "; ".join(missing))
     if len(missing) == len(RUNS):
@@ -219,9 +220,7 @@ def dilation():
         ax.invert_yaxis()
         ax.set_xlabel("%drho (negative: dilated; dotted: -1 %, z_SD's threshold)")
         ax.set_ylabel("depth z / R")
-        top = max(max(get(SUMMARY[r["id"]], "dilation")["depth_mid_over_R"] or [0]) for r in RUNS
-                  if get(SUMMARY[r["id"]], "dilation") and get(SUMMARY[r["id"]], "dilation").get("depth_mid_over_R"))
-        zr, pc = lcs_reference.curve_over_R(top)
+        zr, pc = lcs_reference.curve_over_R(deepest)
         ax.plot(pc, zr, "k-", lw=1.5, label="LCS expected (H-parameter profiles, z / R at R = 250 um)")
         ax.legend(fontsize=7)
     ax.set_title("Bulk density change vs depth")
