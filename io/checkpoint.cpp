@@ -158,12 +158,6 @@ hid_t h5_type() {
   else
     static_assert(sizeof(T) == 0, "no HDF5 type for this field scalar");
 }
-std::vector<double> flat(const std::vector<ContactHistory>& v) {
-  std::vector<double> o(6 * v.size());
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int c = 0; c < 3; ++c) o[6 * i + c] = v[i].xi[c], o[6 * i + 3 + c] = v[i].Mh[c];
-  return o;
-}
 std::vector<ContactHistory> unflat_h(const std::vector<double>& o) {
   std::vector<ContactHistory> v(o.size() / 6);
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -222,10 +216,36 @@ std::string metadata_record(const MetaScalars& m) {
   return std::string(buf) + "rng_state " + m.rng + "\nconfig\n" + m.config;
 }
 
+// One column at a time, each freed before the next: a checkpoint of 589k grains holds about 1.7 M pair
+// records, and all columns at once doubled the writer's memory.
+void write_pair_records(hid_t f, const char* name, const std::vector<PairRecord>& recs, MPI_Comm comm) {
+  const hsize_t np = recs.size();
+  hsize_t off = 0, total = 0;
+  layout(comm, np, off, total);
+  H g(H5Gcreate2(f, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  {
+    std::vector<std::int64_t> id(np);
+    for (hsize_t k = 0; k < np; ++k) id[k] = recs[k].key.lo;
+    write_block(g, "lo", H5T_NATIVE_INT64, id.data(), np, 1, off, total);
+    for (hsize_t k = 0; k < np; ++k) id[k] = recs[k].key.hi;
+    write_block(g, "hi", H5T_NATIVE_INT64, id.data(), np, 1, off, total);
+  }
+  {
+    std::vector<std::uint8_t> touched(np);
+    for (hsize_t k = 0; k < np; ++k) touched[k] = recs[k].touched ? 1 : 0;
+    write_block(g, "touched", H5T_NATIVE_UINT8, touched.data(), np, 1, off, total);
+  }
+  std::vector<double> h(6 * np);
+  for (hsize_t k = 0; k < np; ++k)
+    for (int a = 0; a < 3; ++a) h[6 * k + a] = recs[k].h.xi[a], h[6 * k + 3 + a] = recs[k].h.Mh[a];
+  write_block(g, "history", H5T_NATIVE_DOUBLE, h.data(), np, 6, off, total);
+  attr(f, name, H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
+}
+
 }  // namespace
 
-void write_checkpoint(const std::string& path, const RestartState& st, const CheckpointMeta& meta,
-                      MPI_Comm comm) {
+void write_checkpoint(const std::string& path, const ParticleFields& particles, std::size_t n_owned,
+                      const RestartState& st, const CheckpointMeta& meta, MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const std::string tmp = path + ".tmp";
@@ -233,14 +253,14 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     H fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
     H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
     H f(need_id(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "creating " + tmp), H5Fclose);
-    const hsize_t n = st.size();
+    const hsize_t n = n_owned;
     hsize_t off = 0, total = 0;
     layout(comm, n, off, total);
     {
       H g(H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-      for_each_field_with<kCheckpoint>(st, [&](const auto& field, const auto& v) {
+      for_each_field_with<kCheckpoint>(particles, [&](const auto& field, const auto& v) {
         using F = std::remove_cvref_t<decltype(field)>;
-        const hsize_t per = field.per_particle(st.n_walls);
+        const hsize_t per = field.per_particle(particles.n_walls);
         if (per > 0) {
           write_block(g, field.name, h5_type<typename F::scalar_type>(), v.data(), n, F::scalars * per, off,
                       total);
@@ -251,39 +271,8 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
         }
       });
     }
-    {
-      const hsize_t np = st.pairs.size();
-      layout(comm, np, off, total);
-      std::vector<std::int64_t> lo, hi;
-      std::vector<std::uint8_t> touched;
-      std::vector<ContactHistory> h;
-      for (const PairRecord& p : st.pairs) {
-        lo.push_back(p.key.lo), hi.push_back(p.key.hi);
-        touched.push_back(p.touched ? 1 : 0), h.push_back(p.h);
-      }
-      H g(H5Gcreate2(f, "pairs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-      write_block(g, "lo", H5T_NATIVE_INT64, lo.data(), np, 1, off, total);
-      write_block(g, "hi", H5T_NATIVE_INT64, hi.data(), np, 1, off, total);
-      write_block(g, "touched", H5T_NATIVE_UINT8, touched.data(), np, 1, off, total);
-      write_block(g, "history", H5T_NATIVE_DOUBLE, flat(h).data(), np, 6, off, total);
-      attr(f, "pairs", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
-    }
-    {
-      const hsize_t nm = st.movers.size();
-      layout(comm, nm, off, total);
-      std::vector<std::int64_t> lo, hi;
-      std::vector<std::uint8_t> touched;
-      std::vector<ContactHistory> h;
-      for (const PairRecord& m : st.movers)
-        lo.push_back(m.key.lo), hi.push_back(m.key.hi), touched.push_back(m.touched ? 1 : 0),
-            h.push_back(m.h);
-      H g(H5Gcreate2(f, "mover_contacts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-      write_block(g, "lo", H5T_NATIVE_INT64, lo.data(), nm, 1, off, total);
-      write_block(g, "hi", H5T_NATIVE_INT64, hi.data(), nm, 1, off, total);
-      write_block(g, "touched", H5T_NATIVE_UINT8, touched.data(), nm, 1, off, total);
-      write_block(g, "history", H5T_NATIVE_DOUBLE, flat(h).data(), nm, 6, off, total);
-      attr(f, "mover_contacts", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
-    }
+    write_pair_records(f, "pairs", st.pairs, comm);
+    write_pair_records(f, "mover_contacts", st.movers, comm);
     layout(comm, n, off, total);
     string_attr(f, "format", kFormat);
     attr(f, "format_version", H5T_NATIVE_INT, kFormatVersion);
@@ -291,7 +280,7 @@ void write_checkpoint(const std::string& path, const RestartState& st, const Che
     // Counters that each rank keeps for its own grains are stored as their totals (restore gives them to rank
     // 0).
     MetaScalars m;
-    m.particles = total, m.walls = st.n_walls, m.box_lo = st.box_lo, m.box_hi = st.box_hi;
+    m.particles = total, m.walls = particles.n_walls, m.box_lo = st.box_lo, m.box_hi = st.box_hi;
     m.step = st.step, m.time = st.time, m.rebuilds = st.rebuilds;
     std::uint64_t sums[5] = {st.lost, st.movers_removed, st.stale_springs, st.pairs.size(), st.movers.size()};
     MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_UINT64_T, MPI_SUM, comm);

@@ -26,9 +26,16 @@ struct CheckpointMeta {
   std::string extra_json;   // e.g. the preparation stage
 };
 
+// Collective. The particles are the first `n_owned` of `particles` (the kCheckpoint fields; a store holds
+// its owned particles first), written from there without a copy; contacts, box and counters come from
+// `rest` (Simulation::capture_contacts(); its particle fields are not read).
+void write_checkpoint(const std::string& path, const ParticleFields& particles, std::size_t n_owned,
+                      const RestartState& rest, const CheckpointMeta& meta, MPI_Comm comm);
 // Collective. `local` is this rank's capture().
-void write_checkpoint(const std::string& path, const RestartState& local, const CheckpointMeta& meta,
-                      MPI_Comm comm);
+inline void write_checkpoint(const std::string& path, const RestartState& local, const CheckpointMeta& meta,
+                             MPI_Comm comm) {
+  write_checkpoint(path, local, local.size(), local, meta, comm);
+}
 // Collective; every rank reads the whole state (restore() keeps its part). Throws CheckpointError.
 RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointMeta* meta = nullptr);
 // Cheap validation (opens the file, checks `complete` and the format version; no checksum pass).

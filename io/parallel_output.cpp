@@ -5,12 +5,12 @@
 
 namespace sid {
 
-DumpFrame gather_frame(const DumpFrame& local, Communicator& comm) {
-  DumpFrame all = local;
-  all.atoms = comm.gather(local.atoms);
-  std::sort(all.atoms.begin(), all.atoms.end(),
+DumpFrame gather_frame(DumpFrame local, Communicator& comm) {
+  // The frame is moved, not copied: a frame of 589k grains is 70 MB (one copy on one rank).
+  if (comm.size() > 1) local.atoms = comm.gather(local.atoms);
+  std::sort(local.atoms.begin(), local.atoms.end(),
             [](const DumpAtom& a, const DumpAtom& b) { return a.id < b.id; });
-  return all;
+  return local;
 }
 
 EnergyReport reduce_energy(const EnergyReport& e, Communicator& comm) {

@@ -8,7 +8,7 @@
 namespace sid {
 
 // Rank 0 receives the whole frame (atoms sorted by id); other ranks get an empty one.
-DumpFrame gather_frame(const DumpFrame& local, Communicator& comm);
+DumpFrame gather_frame(DumpFrame local, Communicator& comm);
 // Sums (maxima for the overlap ratio) over ranks; the result is valid on every rank.
 EnergyReport reduce_energy(const EnergyReport& local, Communicator& comm);
 

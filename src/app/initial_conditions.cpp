@@ -56,14 +56,11 @@ std::string check_start_timestep(RunConfig& cfg, const Simulation& sim, Communic
 }
 
 void check_start_overlaps(const RunConfig& cfg, const Simulation& sim, Communicator& comm) {
-  const ParticleStore& s = sim.store();
-  double worst = 0;
-  std::int64_t ids[2] = {0, 0};
-  for (const ContactRecord& c : sim.contacts_now()) {
-    if (c.i < 0 || c.j < 0 || static_cast<std::size_t>(c.j) >= s.size()) continue;  // walls
-    const double f = c.overlap / std::min(s.radius[c.i], s.radius[c.j]);
-    if (f > worst) worst = f, ids[0] = s.id[c.i], ids[1] = s.id[c.j];
-  }
+  // From positions alone (a force pass on copies of the store held three of them at once at 589k grains).
+  const WorstOverlap w =
+      worst_pair_overlap(sim.store(), sim.neighbors(), sim.mover_contacts(), cfg.sim.domain);
+  const double worst = w.ratio;
+  const std::int64_t ids[2] = {w.id_lo, w.id_hi};
   const double global = comm.max_all(worst);
   if (!(global > cfg.max_start_overlap)) return;
   // The rank holding the worst pair names it (ties: the lowest ids win, the same on every rank count).

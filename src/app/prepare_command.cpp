@@ -103,7 +103,7 @@ int prepare_command(const PrepareOptions& opt, MPI_Comm comm) {
     // A preparation stopped by SIGTERM / SIGUSR1 continues from its stage checkpoint.
     nlohmann::json runner_state;
     std::int64_t placed = 0;  // grains at the start of the fill or resettle (a resumed one: as it was then)
-    const StartState resumed =
+    StartState resumed =
         opt.resume ? read_stage_checkpoint(out, cfg, comm, runner_state, placed) : StartState{};
     const std::string first_stage = P.from.empty() ? "fill" : "settle";
     const bool filling = (opt.resume ? runner_state.value("stage", first_stage) : first_stage) == "fill";
@@ -119,6 +119,8 @@ int prepare_command(const PrepareOptions& opt, MPI_Comm comm) {
                                 : FillLattice{};
     const std::int64_t in_store =
         place_prepare_start(sim, *exchange, cfg, plan, lat, from, opt.resume ? &resumed : nullptr, final_mt);
+    release_start_particles(from);  // the store holds them now
+    release_start_particles(resumed);
     if (!opt.resume) placed = in_store;
     if (!quiet) print_banner(cfg, plan, lat, in_store, cm.size());
     PrepareLog log(out, sim, root, opt.resume);

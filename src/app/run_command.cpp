@@ -109,7 +109,7 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
                                                   : fs::path(opt.output_dir);
     if (!resuming && opt.export_liggghts.empty()) refuse_earlier_run(out, opt.overwrite, comm);
     StopSignalScope stop_signals;  // a SIGTERM / SIGUSR1 / SIGINT becomes a checkpoint at a step boundary
-    const StartState start = read_run_start(cfg, resuming ? out.string() : std::string(), comm);
+    StartState start = read_run_start(cfg, resuming ? out.string() : std::string(), comm);
     if (!quiet && !resuming && !start.geometry.source.empty())
       std::cout << "sid: the bed's channel: " << describe_bed_geometry(cfg, start.geometry) << "\n";
     const nlohmann::json changes =
@@ -124,6 +124,7 @@ int run_command(const RunOptions& opt, MPI_Comm comm) {
     sim.set_exchange(exchange.get());
     Communicator& cm = exchange->comm();
     place_run_start(sim, *exchange, start, cfg);
+    release_start_particles(start);
     if (resuming && !cfg.impact && cfg.steps <= sim.counters().step)
       throw ConfigError("the run in " + out.string() + " is already at step " +
                         std::to_string(sim.counters().step) + " (its checkpoint); --steps " +

@@ -40,6 +40,13 @@ struct StartState {
   BedGeometry geometry;         // set by adopt_bed_geometry
 };
 
+// Frees the particles of a start state once they are placed (the store holds them): every rank read the whole
+// bed, a copy that would otherwise stay in memory for the run (meta, paths and geometry are kept).
+inline void release_start_particles(StartState& st) {
+  st.restart = RestartState{};
+  st.data = DataFile{};
+}
+
 // A bed file by its kind: a checkpoint (.h5), a LIGGGHTS dump or a data file (dumps take the density of the
 // k-th [[species]] for type k). Bad or mismatching files are ConfigErrors naming the file.
 StartState read_bed_file(const std::string& path, const std::vector<Species>& species, MPI_Comm comm);

@@ -9,15 +9,25 @@
 namespace sid {
 
 RestartState Simulation::capture() const {
+  RestartState st = capture_contacts();
+  const ParticleStore& s = store_;
+  const std::size_t n = s.n_owned();
+  for_each_field_with<kCheckpoint>(s, [&](const auto& field, const auto& v) {
+    field.of(st).assign(v.begin(), v.begin() + n * field.per_particle(s.n_walls));
+  });
+  return st;
+}
+
+RestartState Simulation::capture_contacts() const {
   RestartState st;
   const ParticleStore& s = store_;
   const std::size_t n = s.n_owned();
   st.n_walls = s.n_walls;
-  for_each_field_with<kCheckpoint>(s, [&](const auto& field, const auto& v) {
-    field.of(st).assign(v.begin(), v.begin() + n * field.per_particle(s.n_walls));
-  });
   // Pair histories: each pair once over all ranks, by the rank owning its lower-id grain.
   const NeighborList& nl = nl_;
+  std::size_t held = 0;  // counted first: growing by doubling held up to twice the records at the peak
+  for (const std::uint32_t slot : nl.slot) held += slot != NeighborList::kNoSlot;
+  st.pairs.reserve(held);
   for (std::size_t r = 0; r + 1 < nl.row_start.size(); ++r) {
     const std::int32_t a = nl.row_particle[r];
     for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {

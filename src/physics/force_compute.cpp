@@ -42,6 +42,45 @@ Vec3 branch_of(const ParticleStore& s, std::size_t i, std::size_t j, const Domai
 
 }  // namespace
 
+namespace {
+void keep_worse(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d, WorstOverlap& w) {
+  if (s.id[i] > s.id[j]) std::swap(i, j);  // canonical orientation: the same bits on every rank count
+  const double gap = (s.x[i] - partner_position(s, i, j, d)).norm() - s.radius[i] - s.radius[j];
+  const double ratio = -gap / std::min(s.radius[i], s.radius[j]);
+  if (!(ratio > w.ratio)) return;
+  w.ratio = ratio;
+  w.id_lo = std::min(s.id[i], s.id[j]);
+  w.id_hi = std::max(s.id[i], s.id[j]);
+}
+}  // namespace
+
+WorstOverlap worst_pair_overlap(const ParticleStore& s, const NeighborList& nl, const MoverContacts& movers,
+                                const Domain& d) {
+  WorstOverlap w;
+  for (std::size_t r = 0; r + 1 < nl.row_start.size(); ++r)
+    for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k)
+      keep_worse(s, static_cast<std::size_t>(nl.row_particle[r]),
+                 static_cast<std::size_t>(nl.partner_index(k)), d, w);
+  const CellGrid& g = nl.grid;  // mover pairs: the cells around each mover copy, as MoverContacts::compute
+  for (const std::int32_t m : movers.movers()) {
+    const auto c = g.coords(image_position(s, m, d));
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= g.dims[0] || cy >= g.dims[1] || cz >= g.dims[2]) continue;
+          const std::int64_t lc = g.linear({cx, cy, cz});
+          for (std::int32_t q = nl.cell_start[lc]; q < nl.cell_start[lc + 1]; ++q) {
+            const std::int32_t b = nl.binned[q];
+            if (static_cast<std::size_t>(b) >= s.n_owned() || s.frozen(b)) continue;
+            const bool mb = s.id[m] < s.id[b];
+            keep_worse(s, mb ? m : b, mb ? b : m, d, w);
+          }
+        }
+  }
+  return w;
+}
+
 void zero_forces(ParticleStore& s) {
   std::fill(s.f.begin(), s.f.end(), Vec3::Zero());
   std::fill(s.t.begin(), s.t.end(), Vec3::Zero());

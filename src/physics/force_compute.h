@@ -62,6 +62,7 @@ class MoverContacts {
     compute(s, nl, d, mt, dt, update, st, none);
   }
   std::size_t active() const { return history_.size(); }
+  const std::vector<std::int32_t>& movers() const { return movers_; }
   const MoverHistoryTable& histories() const { return history_; }
   MoverHistoryTable& histories() { return history_; }
 
@@ -70,6 +71,16 @@ class MoverContacts {
   MoverHistoryTable history_;
   bool prune_at_next_pass_ = false;
 };
+
+// The deepest pair overlap of the current positions relative to the smaller radius, over the pairs a force
+// pass would see (Verlet pairs and mover pairs; walls left out), found from positions alone: nothing is
+// written or copied, so a start check costs no memory. id_lo / id_hi name the first worst pair in pass order.
+struct WorstOverlap {
+  double ratio = 0;
+  std::int64_t id_lo = 0, id_hi = 0;
+};
+WorstOverlap worst_pair_overlap(const ParticleStore& s, const NeighborList& nl, const MoverContacts& movers,
+                                const Domain& d);
 
 void zero_forces(ParticleStore& s);
 template <class Sink = NoContacts>
