@@ -8,7 +8,12 @@ script's rule (summary.json sensors.paper_wavefront.paper_bed, docs/measurements
 the run of its mean |F| at the authors' output cadence, averaged over the depth rows but the 3 at the floor for
 the lateral columns 8 R .. 152 R from the piston wall, sum / 40. The DSW first-peak force of the middle half
 (sensors.h5 peak_force) is printed beside it. Checked against the paper:
-  - c_p at least 0.9 c0 at every v0 (the wave runs at about c0 below it, about v0 above: the paper's table);
+  - c_p close to v0 (within 15 %) where v0 > c0 (the DSW runs at the driver's speed; the paper: ~10.8 m/s at
+    10 m/s), and c_p rising with v0 (the paper's validity table: 7.06 .. 9.23 m/s over these speeds);
+  - below c0 there is no DSW (the paper: the PSW decays, "the DSW propagates more slowly") and no closed-form
+    speed to hold c_p to, so the slowest run is checked against LIGGGHTS 3.8.0 on the same bed
+    (liggghts_impact.py --bed: c_p per row and over the rows, F_m, BL end within 10 %) where `liggghts` is
+    installed (~20 min more, ~9 GB of dumps removed once measured);
   - the least-squares exponent of log F_m against log v0 is 6/5 within 0.1 (eq. 11);
   - the C_1 each F_m implies lies in the range of the paper's fitted C_1 (its table: 1.7e-3 .. 17.8e-3); where it
     falls against eq. 12's mean +- sd band (7.3 +- 3.2) 1e-3 is printed.
@@ -19,20 +24,24 @@ comes back to the rule's columns.
 Measured (2026-12-18, 240 R x 8 R x 160 R, 43 180 grains, phi0 0.595, c0 8.13 m/s; ~50 min of preparation and
 ~40 min of runs on 2 busy cores): F_m = 1.68, 7.06, 15.7, 22.8, 32.3 mN: exponent 1.292 +- 0.015 (passes);
 C_1 1.01-1.23e-2 (inside the paper's range; above eq. 12's band from 3.16 m/s on; the paper's own fit of this
-sweep at R = 1.25 mm, medium: 5.3e-3); c_p = 6.05, 7.55, 8.54, 9.18, 10.33 m/s: the check fails at 1 m/s
-(6.05 < 0.9 x 8.13). At 10 m/s the paper (R = 1.25 mm, medium) has F_m 27.58 mN, c_w 15.71, c_p 9.58 m/s; sid
-32.3 mN, 15.57, 10.33 m/s.
+sweep at R = 1.25 mm, medium: 5.3e-3); c_p = 6.05, 7.55, 8.54, 9.18, 10.33 m/s. At 10 m/s the paper (R =
+1.25 mm, medium) has F_m 27.58 mN, c_w 15.71, c_p 9.58 m/s; sid 32.3 mN, 15.57, 10.33 m/s. At 1 m/s (0.74 c0 here,
+0.96 c0 in the paper's 1600 R channel at R = 0.5 mm) LIGGGHTS on the same bed, started from the same data file:
+c_p 6.683 vs sid 6.668 m/s (28 rows with a fit in both, every row within 7 %), c_w 8.920 vs 8.923, the paper's
+F_m 1.813 vs 1.814 mN, BL end 62 R both: the slow subsonic wave is the physics of this bed, not sid's.
 usage: fm_v0_sweep.py SID WORKDIR [--length R] [--height R] [--speeds v1,...] [--np P] [--margin M] [--reuse-bed]"""
 import argparse
 import json
 import os
 import shutil
+import subprocess
 import sys
 
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "support"))
 from sidtest import Checks, sid_runner  # noqa: E402
 
 ap = argparse.ArgumentParser()
@@ -146,8 +155,23 @@ for r in res:
           f"{r['found']}/{r['sensors']}")
     print("            DSW per row: " + " ".join(f"{f:.3e}" for f in r["per_row"]))
 for r in res:
-    check(f"v0 = {r['v0']:g}: c_p at least 0.9 c0 (about c0 below it, about v0 above)", r["c_p"] >= 0.9 * c0_bed,
-          f"(c_p {r['c_p']:.2f} m/s, c0 {c0_bed:.2f} m/s)")
+    if r["v0"] > c0_bed:
+        check(f"v0 = {r['v0']:g} > c0: c_p close to v0 (within 15 %)", abs(r["c_p"] - r["v0"]) <= 0.15 * r["v0"],
+              f"(c_p {r['c_p']:.2f} +- {r['c_p_sd']:.2f} m/s over the rows, c0 {c0_bed:.2f} m/s)")
+check("c_p rises with v0 (the paper's validity table)", all(p["c_p"] < q["c_p"] for p, q in zip(res, res[1:])),
+      "(" + ", ".join(f"{r['c_p']:.2f}" for r in res) + " m/s)")
+slow = res[0]
+if slow["v0"] < c0_bed and shutil.which("liggghts"):
+    lig = subprocess.run([sys.executable, os.path.join(HERE, "liggghts_impact.py"), SID, "liggghts_slow",
+                          f"{slow['v0']!r}", "--bed", "bed/bed.h5", "--gravity", str(G), "--timestep",
+                          f"{slow['dt']!r}", "--max-time", f"{slow['t_end']!r}", "--drop-dumps"],
+                         capture_output=True, text=True)
+    print("LIGGGHTS on the same bed at the slowest v0 (liggghts_impact.py --bed):\n" + lig.stdout[-4000:] +
+          lig.stderr[-2000:])
+    check(f"v0 = {slow['v0']:g} < c0: c_p, F_m and the BL end as LIGGGHTS 3.8.0 gives them on the same bed",
+          lig.returncode == 0, f"(liggghts_impact.py -> {lig.returncode}; its checks above)")
+elif slow["v0"] < c0_bed:
+    print("note: liggghts not installed: the subsonic run is not compared with LIGGGHTS")
 for r in res:
     check(f"v0 = {r['v0']:g}: the detector found the wavefront in most sensors of the region",
           r["found"] >= 0.8 * r["sensors"], f"({r['found']}/{r['sensors']})")

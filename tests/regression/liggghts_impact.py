@@ -13,7 +13,13 @@ sensor grid: sid in situ, LIGGGHTS offline by `sid measure` on the decks' dump p
     F_m (the summary's mean peak force over the measurement region, the middle half; from sensors.h5 over
     the c_p columns where a summary lacks it) and the blast-loading end (both find the same, or neither),
     within 10 %.
-usage: liggghts_impact.py SID WORKDIR [V0]"""
+On another bed: --bed BED.h5 (a `sid prepare` bed, for instance the deep bed of impact.fm_v0_sweep) with
+--gravity, --timestep and --max-time; --drop-dumps removes LIGGGHTS' dumps once measured (GB on deep beds).
+Rows where neither code's detector gave a c_p fit (too few peaks, deep rows of a slow wave) agree; one fit
+alone does not.
+usage: liggghts_impact.py SID WORKDIR [V0] [--bed BED.h5] [--gravity G] [--timestep DT] [--max-time T]
+                          [--drop-dumps]"""
+import argparse
 import json
 import os
 import re
@@ -28,9 +34,19 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from sidtest import Checks, ENV, read_dump  # noqa: E402
 
-SID, WORK = sys.argv[1], os.path.abspath(sys.argv[2])
-V0 = float(sys.argv[3]) if len(sys.argv) > 3 else 12.0
-R, G, LENGTH_R, WIDTH_R, HEIGHT_R, MAX_TIME = 1.25e-3, 9.81, 160, 8, 20, 0.025
+ap = argparse.ArgumentParser()
+ap.add_argument("sid")
+ap.add_argument("work")
+ap.add_argument("v0", nargs="?", type=float, default=12.0)
+ap.add_argument("--bed", help="a prepared bed (bed.h5) instead of the 160 R x 8 R x 20 R one prepared here")
+ap.add_argument("--gravity", type=float, default=9.81, help="m/s^2 (the bed's material: base grains, e 0.55)")
+ap.add_argument("--timestep", type=float, default=1e-6)
+ap.add_argument("--max-time", type=float, default=0.025, help="s, the impact run's end")
+ap.add_argument("--drop-dumps", action="store_true", help="remove LIGGGHTS' dumps once measured")
+opt = ap.parse_args()
+SID, WORK, V0 = os.path.abspath(opt.sid), os.path.abspath(opt.work), opt.v0
+R, G, LENGTH_R, WIDTH_R, HEIGHT_R, MAX_TIME = 1.25e-3, opt.gravity, 160, 8, 20, opt.max_time
+BED = os.path.abspath(opt.bed) if opt.bed else "bed/bed.h5"
 TOL = 0.10
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
@@ -51,12 +67,15 @@ def run(cmd, cwd=None, log=None):
 
 
 # 1. The prepared bed, exported once: its state as a data file (the deck's frozen group names the raft).
-open("bed.toml", "w").write(f'[domain]\ngravity = {G}\n[prepare]\npreset = "medium"\n'
-                            f'size_in_radii = [{LENGTH_R}, {WIDTH_R}, {HEIGHT_R}]\n[run]\nprogress_seconds = 60\n')
-_, t_prepare = run([SID, "prepare", "bed.toml", "-q"])
-IMPACT = f"[impact]\nv0 = {V0}\nmax_time = {MAX_TIME}\n"
-HEAD = f"[domain]\ngravity = {G}\n[interaction]\nrestitution = 0.55\n[run]\ntimestep = 1e-6\nprogress_seconds = 60\n"
-open("export.toml", "w").write(HEAD + 'initial = "bed/bed.h5"\n' + IMPACT)
+t_prepare = 0.0
+if not opt.bed:
+    open("bed.toml", "w").write(f'[domain]\ngravity = {G}\n[prepare]\npreset = "medium"\n'
+                                f'size_in_radii = [{LENGTH_R}, {WIDTH_R}, {HEIGHT_R}]\n[run]\nprogress_seconds = 60\n')
+    _, t_prepare = run([SID, "prepare", "bed.toml", "-q"])
+IMPACT = f"[impact]\nv0 = {V0}\nmax_time = {MAX_TIME!r}\n"
+HEAD = (f"[domain]\ngravity = {G}\n[interaction]\nrestitution = 0.55\n[run]\ntimestep = {opt.timestep!r}\n"
+        "progress_seconds = 60\n")
+open("export.toml", "w").write(HEAD + f'initial = "{BED}"\n' + IMPACT)
 run([SID, "export-liggghts", "export.toml", "-o", "state"])
 deck = open("state/in.sid").read()
 frozen = [int(x) for x in re.search(r"^group frozen id (.*)$", deck, re.M).group(1).split()]
@@ -147,10 +166,19 @@ check("density ratio 2, spins zeroed: the strip at 2 rho and v0, then the same s
 _, t_measure = run([SID, "measure", "impact.toml", "--dumps", "lig", "-o", "measured", "-q"])
 m = json.load(open("measured/summary.json"))["sensors"]
 print(f"sid measure: {t_measure:.0f} s on {len(steps)} frames")
+if opt.drop_dumps:  # GB on a deep bed; the measurement is in measured/
+    shutil.rmtree("lig/post")
+    shutil.rmtree("lig/post_computes")
 
 
 def rel(a, b):
     return abs(a - b) / abs(b)
+
+
+def fits_agree(q, r):
+    """c_p fits of one row agree: within TOL, or neither code's detector had peaks enough for one."""
+    fq, fr = q["c_p"]["points"] >= 2, r["c_p"]["points"] >= 2
+    return (not fq and not fr) or (fq and fr and rel(q["c_p"]["speed_m_per_s"], r["c_p"]["speed_m_per_s"]) < TOL)
 
 
 rows = [(r, q) for r, q in zip(sens["per_row"], m["per_row"])]
@@ -158,7 +186,7 @@ cp_sid = [r["c_p"]["speed_m_per_s"] for r, _ in rows]
 cp_lig = [q["c_p"]["speed_m_per_s"] for _, q in rows]
 check("the same sensor grid", (m["columns"], m["rows"]) == (sens["columns"], sens["rows"]),
       f"({sens['columns']} x {sens['rows']})")
-check("c_p per depth row within 10 %", all(rel(a, b) < TOL for a, b in zip(cp_lig, cp_sid)),
+check("c_p per depth row within 10 %", all(fits_agree(q, r) for r, q in rows),
       "(sid / LIGGGHTS m/s: " + ", ".join(f"{b:.2f}/{a:.2f}" for a, b in zip(cp_lig, cp_sid)) + ")")
 a, b = m["c_p_over_rows"]["mean"], sens["c_p_over_rows"]["mean"]
 check("c_p over the rows within 10 %", rel(a, b) < TOL, f"(sid {b:.3f} m/s, LIGGGHTS {a:.3f} m/s)")
