@@ -138,8 +138,10 @@ AUTHORS_COLUMNS = ("id type x y z vx vy vz radius fx fy fz mass c_stressed[1] c_
                    "c_stressed[4] c_stressed[5] c_stressed[6]").split()
 check("the frames carry the authors' columns", head == AUTHORS_COLUMNS, " ".join(head))
 n_driver = s["impact"]["piston_strip_movers"]
-check("LIGGGHTS lost the sliding driver through the far end, as sid removed it",
-      first.shape[0] - last.shape[0] == n_driver == s["movers_removed"],
+lost_lig = first.shape[0] - last.shape[0]
+# The driver leaves through the far end when it reaches it (this test's own bed: 20 cm at 12 m/s in 25 ms).
+check("LIGGGHTS lost as many movers through the far end as sid removed" + ("" if opt.bed else ": the driver"),
+      lost_lig == s["movers_removed"] and (opt.bed or lost_lig == n_driver),
       f"({first.shape[0]} -> {last.shape[0]} atoms; sid removed {s['movers_removed']} of {n_driver} movers)")
 
 # 5. The other [impact] keys through the deck, briefly: density ratio 2 and spins zeroed, 2 samples; LIGGGHTS'
