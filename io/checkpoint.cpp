@@ -218,34 +218,56 @@ std::string metadata_record(const MetaScalars& m) {
 
 // One column at a time, each freed before the next: a checkpoint of 589k grains holds about 1.7 M pair
 // records, and all columns at once doubled the writer's memory.
-void write_pair_records(hid_t f, const char* name, const std::vector<PairRecord>& recs, MPI_Comm comm) {
-  const hsize_t np = recs.size();
+void write_pair_records(hid_t f, const char* name, const PairSource& each, MPI_Comm comm) {
+  hsize_t np = 0;
+  each([&](const PairRecord&) { ++np; });
   hsize_t off = 0, total = 0;
   layout(comm, np, off, total);
   H g(H5Gcreate2(f, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
   {
-    std::vector<std::int64_t> id(np);
-    for (hsize_t k = 0; k < np; ++k) id[k] = recs[k].key.lo;
+    std::vector<std::int64_t> id;
+    id.reserve(np);
+    each([&](const PairRecord& p) { id.push_back(p.key.lo); });
     write_block(g, "lo", H5T_NATIVE_INT64, id.data(), np, 1, off, total);
-    for (hsize_t k = 0; k < np; ++k) id[k] = recs[k].key.hi;
+    id.clear();
+    each([&](const PairRecord& p) { id.push_back(p.key.hi); });
     write_block(g, "hi", H5T_NATIVE_INT64, id.data(), np, 1, off, total);
   }
   {
-    std::vector<std::uint8_t> touched(np);
-    for (hsize_t k = 0; k < np; ++k) touched[k] = recs[k].touched ? 1 : 0;
+    std::vector<std::uint8_t> touched;
+    touched.reserve(np);
+    each([&](const PairRecord& p) { touched.push_back(p.touched ? 1 : 0); });
     write_block(g, "touched", H5T_NATIVE_UINT8, touched.data(), np, 1, off, total);
   }
-  std::vector<double> h(6 * np);
-  for (hsize_t k = 0; k < np; ++k)
-    for (int a = 0; a < 3; ++a) h[6 * k + a] = recs[k].h.xi[a], h[6 * k + 3 + a] = recs[k].h.Mh[a];
+  std::vector<double> h;
+  h.reserve(6 * np);
+  each([&](const PairRecord& p) {
+    h.insert(h.end(), p.h.xi.data(), p.h.xi.data() + 3);
+    h.insert(h.end(), p.h.Mh.data(), p.h.Mh.data() + 3);
+  });
   write_block(g, "history", H5T_NATIVE_DOUBLE, h.data(), np, 6, off, total);
   attr(f, name, H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
 }
 
+PairSource records_of(const std::vector<PairRecord>& recs) {
+  return [&recs](const PairVisitor& visit) {
+    for (const PairRecord& p : recs) visit(p);
+  };
+}
+
 }  // namespace
 
-void write_checkpoint(const std::string& path, const ParticleFields& particles, std::size_t n_owned,
-                      const RestartState& st, const CheckpointMeta& meta, MPI_Comm comm) {
+void write_checkpoint(const std::string& path, const RestartState& local, const CheckpointMeta& meta,
+                      MPI_Comm comm) {
+  write_checkpoint(path, CheckpointSource{local, local.size(), records_of(local.pairs), local}, meta, comm);
+}
+
+void write_checkpoint(const std::string& path, const CheckpointSource& src, const CheckpointMeta& meta,
+                      MPI_Comm comm) {
+  const ParticleFields& particles = src.particles;
+  const RestartState& st = src.rest;
+  std::uint64_t n_pairs = 0;
+  src.pairs([&](const PairRecord&) { ++n_pairs; });
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const std::string tmp = path + ".tmp";
@@ -253,7 +275,7 @@ void write_checkpoint(const std::string& path, const ParticleFields& particles, 
     H fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
     H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
     H f(need_id(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "creating " + tmp), H5Fclose);
-    const hsize_t n = n_owned;
+    const hsize_t n = src.n_owned;
     hsize_t off = 0, total = 0;
     layout(comm, n, off, total);
     {
@@ -271,8 +293,8 @@ void write_checkpoint(const std::string& path, const ParticleFields& particles, 
         }
       });
     }
-    write_pair_records(f, "pairs", st.pairs, comm);
-    write_pair_records(f, "mover_contacts", st.movers, comm);
+    write_pair_records(f, "pairs", src.pairs, comm);
+    write_pair_records(f, "mover_contacts", records_of(st.movers), comm);
     layout(comm, n, off, total);
     string_attr(f, "format", kFormat);
     attr(f, "format_version", H5T_NATIVE_INT, kFormatVersion);
@@ -282,7 +304,7 @@ void write_checkpoint(const std::string& path, const ParticleFields& particles, 
     MetaScalars m;
     m.particles = total, m.walls = particles.n_walls, m.box_lo = st.box_lo, m.box_hi = st.box_hi;
     m.step = st.step, m.time = st.time, m.rebuilds = st.rebuilds;
-    std::uint64_t sums[5] = {st.lost, st.movers_removed, st.stale_springs, st.pairs.size(), st.movers.size()};
+    std::uint64_t sums[5] = {st.lost, st.movers_removed, st.stale_springs, n_pairs, st.movers.size()};
     MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_UINT64_T, MPI_SUM, comm);
     m.lost = sums[0], m.movers_removed = sums[1], m.stale_springs = sums[2], m.pairs = sums[3],
     m.movers = sums[4];

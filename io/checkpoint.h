@@ -26,16 +26,22 @@ struct CheckpointMeta {
   std::string extra_json;   // e.g. the preparation stage
 };
 
-// Collective. The particles are the first `n_owned` of `particles` (the kCheckpoint fields; a store holds
-// its owned particles first), written from there without a copy; contacts, box and counters come from
-// `rest` (Simulation::capture_contacts(); its particle fields are not read).
-void write_checkpoint(const std::string& path, const ParticleFields& particles, std::size_t n_owned,
-                      const RestartState& rest, const CheckpointMeta& meta, MPI_Comm comm);
+// What a checkpoint holds, from where it lives: the particles are the first `n_owned` of `particles` (the
+// kCheckpoint fields; a store holds its owned particles first), the pair histories come from `pairs` (one
+// pass per column, none held whole), movers, box and counters from `rest` (its particles and pairs unread).
+// Nothing is copied whole: a checkpoint of a 589k-grain bed costs one column of its pairs in memory.
+struct CheckpointSource {
+  const ParticleFields& particles;
+  std::size_t n_owned;
+  PairSource pairs;
+  const RestartState& rest;
+};
+// Collective.
+void write_checkpoint(const std::string& path, const CheckpointSource& src, const CheckpointMeta& meta,
+                      MPI_Comm comm);
 // Collective. `local` is this rank's capture().
-inline void write_checkpoint(const std::string& path, const RestartState& local, const CheckpointMeta& meta,
-                             MPI_Comm comm) {
-  write_checkpoint(path, local, local.size(), local, meta, comm);
-}
+void write_checkpoint(const std::string& path, const RestartState& local, const CheckpointMeta& meta,
+                      MPI_Comm comm);
 // Collective; every rank reads the whole state (restore() keeps its part). Throws CheckpointError.
 RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointMeta* meta = nullptr);
 // Cheap validation (opens the file, checks `complete` and the format version; no checksum pass).

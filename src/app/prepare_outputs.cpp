@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "analysis/slice_packing.h"
+#include "app/simulation_checkpoint.h"
 #include "decomposition/voronoi_parallel.h"
 #include "engine/format_duration.h"
 #include "io/checkpoint.h"
@@ -44,8 +45,7 @@ void write_stage_checkpoint(const fs::path& dir, const RunConfig& cfg, const Sim
   meta.config_text = config_echo(cfg);
   meta.extra_json =
       nlohmann::json{{"command", "prepare"}, {"runner", runner.state()}, {"placed", placed}}.dump();
-  write_checkpoint(stage_checkpoint_path(dir), sim.store(), sim.store().n_owned(), sim.capture_contacts(),
-                   meta, comm);
+  write_simulation_checkpoint(stage_checkpoint_path(dir), sim, meta, comm);
 }
 
 namespace {
@@ -183,8 +183,7 @@ void write_prepared_bed(const fs::path& dir, const RunConfig& cfg, const Prepare
     CheckpointMeta meta;
     meta.config_text = config_echo(cfg);
     meta.extra_json = nlohmann::json{{"command", "prepare"}, {"preset", rec.preset}}.dump();
-    write_checkpoint((dir / "bed.h5").string(), sim.store(), sim.store().n_owned(), sim.capture_contacts(),
-                     meta, comm);
+    write_simulation_checkpoint((dir / "bed.h5").string(), sim, meta, comm);
   }
   const DumpFrame frame = gather_frame(dump_frame(sim), cm);
   double surface = 0;

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "app/simulation_checkpoint.h"
 #include "core/field_packing.h"
 #include "io/append_files.h"
 #include "io/checkpoint.h"
@@ -104,8 +105,7 @@ std::string RunOutputs::write_checkpoint(const Runner& runner) {
   meta.config_text = config_text_;
   meta.extra_json = nlohmann::json{{"command", "run"}, {"runner", runner.state()}}.dump();
   MPI_Barrier(comm_);
-  sid::write_checkpoint(path.string(), sim_.store(), sim_.store().n_owned(), sim_.capture_contacts(), meta,
-                        comm_);
+  write_simulation_checkpoint(path.string(), sim_, meta, comm_);
   if (root_) {
     const auto all = list_checkpoints(dir_.string());
     for (std::size_t k = static_cast<std::size_t>(cfg_.checkpoint_keep); k < all.size(); ++k)

@@ -3,6 +3,7 @@
 // last neighbor build, every pair / wall / mover contact history, and the step counters. io/checkpoint
 // stores it; Simulation::capture and Simulation::restore fill and consume it. No MPI, no HDF5 here.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/particle_fields.h"
@@ -17,6 +18,11 @@ struct PairRecord {
   ContactHistory h;
   bool touched = false;  // touching at the last force pass (HistoryMode::kContact keeps only those)
 };
+
+// A pass over pair records without holding them: the source calls the visitor once per record, in the same
+// order on every call (a checkpoint writer makes one pass per column).
+using PairVisitor = std::function<void(const PairRecord&)>;
+using PairSource = std::function<void(const PairVisitor&)>;
 
 // Particles: the kCheckpoint fields of core/particle_fields.h (on capture: this rank's owned ones; on
 // restore: all of them, any order); the fields that never leave a rank stay empty.

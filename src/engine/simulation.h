@@ -148,9 +148,12 @@ class Simulation {
   // Restart support (io/checkpoint). capture() returns this rank's owned particles and every history it is
   // responsible for (pairs by the owner of the lower id, mover contacts by the free grain's owner).
   RestartState capture() const;
-  // The same without the particles (they stay in store(), owned first): what a checkpoint writer needs
-  // beside the store, without a copy of it.
-  RestartState capture_contacts() const;
+  // The same without the particles (they stay in store(), owned first), and without the pair histories
+  // unless asked (visit_pair_histories() gives them one by one): what a checkpoint writer needs beside the
+  // store, without a copy of it.
+  RestartState capture_contacts(bool with_pairs = true) const;
+  // This rank's share of the pair histories capture() records (pairs whose lower-id grain it owns), in order.
+  void visit_pair_histories(const PairVisitor& visit) const;
   // Rebuilds the state of `all` (every particle of the run): keeps the particles this rank owns, replays the
   // last neighbor build at the stored build positions (so lists, ghosts and summation order are those of the
   // uninterrupted run), then puts back the current positions, velocities, forces and histories. No force

@@ -18,16 +18,11 @@ RestartState Simulation::capture() const {
   return st;
 }
 
-RestartState Simulation::capture_contacts() const {
-  RestartState st;
+void Simulation::visit_pair_histories(const PairVisitor& visit) const {
+  // Each pair once over all ranks, by the rank owning its lower-id grain.
   const ParticleStore& s = store_;
   const std::size_t n = s.n_owned();
-  st.n_walls = s.n_walls;
-  // Pair histories: each pair once over all ranks, by the rank owning its lower-id grain.
   const NeighborList& nl = nl_;
-  std::size_t held = 0;  // counted first: growing by doubling held up to twice the records at the peak
-  for (const std::uint32_t slot : nl.slot) held += slot != NeighborList::kNoSlot;
-  st.pairs.reserve(held);
   for (std::size_t r = 0; r + 1 < nl.row_start.size(); ++r) {
     const std::int32_t a = nl.row_particle[r];
     for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
@@ -35,12 +30,21 @@ RestartState Simulation::capture_contacts() const {
       const std::int32_t b = nl.partner_index(k);
       const std::int32_t lo = s.id[a] < s.id[b] ? a : b;
       if (static_cast<std::size_t>(lo) >= n) continue;
-      PairRecord pr;
-      pr.key = nl.key(s, r, k);
-      pr.h = nl.histories[nl.slot[k]];
-      pr.touched = nl.touched_pass[nl.slot[k]] == nl.pass;
-      st.pairs.push_back(pr);
+      visit(PairRecord{nl.key(s, r, k), nl.histories[nl.slot[k]], nl.touched_pass[nl.slot[k]] == nl.pass});
     }
+  }
+}
+
+RestartState Simulation::capture_contacts(bool with_pairs) const {
+  RestartState st;
+  const ParticleStore& s = store_;
+  const NeighborList& nl = nl_;
+  st.n_walls = s.n_walls;
+  if (with_pairs) {
+    std::size_t held = 0;  // counted first: growing by doubling held up to twice the records at the peak
+    visit_pair_histories([&](const PairRecord&) { ++held; });
+    st.pairs.reserve(held);
+    visit_pair_histories([&](const PairRecord& p) { st.pairs.push_back(p); });
   }
   // Mover contacts live on the rank owning the free grain (MoverContacts only meets owned grains).
   for (const auto& [key, th] : movers_.histories())
