@@ -43,6 +43,27 @@ Vec3 branch_of(const ParticleStore& s, std::size_t i, std::size_t j, const Domai
 }  // namespace
 
 namespace {
+// Calls f(b) for every free owned grain b binned in the 27 cells around mover copy m (its partners this
+// pass).
+template <class F>
+SID_HOT_INLINE void for_each_mover_partner(const ParticleStore& s, const NeighborList& nl, const Domain& d,
+                                           std::int32_t m, F&& f) {
+  const CellGrid& g = nl.grid;
+  const auto c = g.coords(image_position(s, m, d));
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
+        if (cx < 0 || cy < 0 || cz < 0 || cx >= g.dims[0] || cy >= g.dims[1] || cz >= g.dims[2]) continue;
+        const std::int64_t lc = g.linear({cx, cy, cz});
+        for (std::int32_t q = nl.cell_start[lc]; q < nl.cell_start[lc + 1]; ++q) {
+          const std::int32_t b = nl.binned[q];
+          if (static_cast<std::size_t>(b) >= s.n_owned() || s.frozen(b)) continue;
+          f(b);
+        }
+      }
+}
+
 void keep_worse(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d, WorstOverlap& w) {
   if (s.id[i] > s.id[j]) std::swap(i, j);  // canonical orientation: the same bits on every rank count
   const double gap = (s.x[i] - partner_position(s, i, j, d)).norm() - s.radius[i] - s.radius[j];
@@ -61,23 +82,8 @@ WorstOverlap worst_pair_overlap(const ParticleStore& s, const NeighborList& nl, 
     for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k)
       keep_worse(s, static_cast<std::size_t>(nl.row_particle[r]),
                  static_cast<std::size_t>(nl.partner_index(k)), d, w);
-  const CellGrid& g = nl.grid;  // mover pairs: the cells around each mover copy, as MoverContacts::compute
-  for (const std::int32_t m : movers.movers()) {
-    const auto c = g.coords(image_position(s, m, d));
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= g.dims[0] || cy >= g.dims[1] || cz >= g.dims[2]) continue;
-          const std::int64_t lc = g.linear({cx, cy, cz});
-          for (std::int32_t q = nl.cell_start[lc]; q < nl.cell_start[lc + 1]; ++q) {
-            const std::int32_t b = nl.binned[q];
-            if (static_cast<std::size_t>(b) >= s.n_owned() || s.frozen(b)) continue;
-            const bool mb = s.id[m] < s.id[b];
-            keep_worse(s, mb ? m : b, mb ? b : m, d, w);
-          }
-        }
-  }
+  for (const std::int32_t m : movers.movers())  // mover pairs: the grains MoverContacts::compute meets
+    for_each_mover_partner(s, nl, d, m, [&](std::int32_t b) { keep_worse(s, m, b, d, w); });
   return w;
 }
 
@@ -171,56 +177,45 @@ void MoverContacts::index(const ParticleStore& s) {
 template <class Sink>
 void MoverContacts::compute(ParticleStore& s, const NeighborList& nl, const Domain& d,
                             const MaterialTable& mt, double dt, bool update, ForcePassStats& st, Sink& sink) {
-  const CellGrid& g = nl.grid;
   const HistoryMode mode = mt.interaction().history;
   const std::uint32_t pass = nl.pass;  // the pair pass of this force pass numbers it
   ContactOutput out;
   for (std::size_t u = 0; u < movers_.size(); ++u) {
     const std::int32_t m = movers_[u];
     if (u == 0 || s.id[movers_[u - 1]] != s.id[m]) history_.open_group();  // keys of another mover from here
-    const auto c = g.coords(image_position(s, m, d));
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= g.dims[0] || cy >= g.dims[1] || cz >= g.dims[2]) continue;
-          const std::int64_t lc = g.linear({cx, cy, cz});
-          for (std::int32_t q = nl.cell_start[lc]; q < nl.cell_start[lc + 1]; ++q) {
-            const std::int32_t b = nl.binned[q];
-            if (static_cast<std::size_t>(b) >= s.n_owned() || s.frozen(b)) continue;
-            const bool mb = s.id[m] < s.id[b];
-            const std::size_t i = mb ? m : b, j = mb ? b : m;
-            // Keyed by ids alone: at most one image of the mover can touch the grain.
-            const PairKey key{s.id[i], s.id[j]};
-            TrackedHistory* const held = history_.find(key);  // also a write of this pass by another image
-            ContactHistory h;
-            bool stale = false;
-            if (held) {
-              stale = held->last_pass + 1 != pass && !held->h.empty();
-              // kContact: a contact not touching at the previous pass starts afresh
-              if (mode == HistoryMode::kLiggghts || held->last_pass + 1 == pass) h = held->h;
-            }
-            if (canonical_contact(s, i, j, d, mt, dt, update, h, out)) {
-              st.stale_springs += stale;
-              // Only the free particle's side counts: the mover is frozen (its force is discarded).
-              if (mb) {
-                s.f[b] -= out.force_i;
-                s.t[b] += out.torque_j;
-              } else {
-                s.f[b] += out.force_i;
-                s.t[b] += out.torque_i;
-              }
-              ++st.contacts;
-              if (held)
-                *held = TrackedHistory{h, pass};
-              else
-                history_.add(key, TrackedHistory{h, pass});
-              if constexpr (Sink::kRecords)
-                sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
-                          branch_of(s, i, j, d), out.normal_force, out.overlap});
-            }
-          }
+    for_each_mover_partner(s, nl, d, m, [&](std::int32_t b) {
+      const bool mb = s.id[m] < s.id[b];
+      const std::size_t i = mb ? m : b, j = mb ? b : m;
+      // Keyed by ids alone: at most one image of the mover can touch the grain.
+      const PairKey key{s.id[i], s.id[j]};
+      TrackedHistory* const held = history_.find(key);  // also a write of this pass by another image
+      ContactHistory h;
+      bool stale = false;
+      if (held) {
+        stale = held->last_pass + 1 != pass && !held->h.empty();
+        // kContact: a contact not touching at the previous pass starts afresh
+        if (mode == HistoryMode::kLiggghts || held->last_pass + 1 == pass) h = held->h;
+      }
+      if (canonical_contact(s, i, j, d, mt, dt, update, h, out)) {
+        st.stale_springs += stale;
+        // Only the free particle's side counts: the mover is frozen (its force is discarded).
+        if (mb) {
+          s.f[b] -= out.force_i;
+          s.t[b] += out.torque_j;
+        } else {
+          s.f[b] += out.force_i;
+          s.t[b] += out.torque_i;
         }
+        ++st.contacts;
+        if (held)
+          *held = TrackedHistory{h, pass};
+        else
+          history_.add(key, TrackedHistory{h, pass});
+        if constexpr (Sink::kRecords)
+          sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
+                    branch_of(s, i, j, d), out.normal_force, out.overlap});
+      }
+    });
   }
   history_.merge_pending();
   // Movers are not in the Verlet list, so the list's lifetime rule is applied here: at the first pass after
