@@ -216,8 +216,8 @@ std::string metadata_record(const MetaScalars& m) {
   return std::string(buf) + "rng_state " + m.rng + "\nconfig\n" + m.config;
 }
 
-// One column at a time, each freed before the next: a checkpoint of 589k grains holds about 1.7 M pair
-// records, and all columns at once doubled the writer's memory.
+// One column at a time, each freed before the next: a settled bed holds about 2 pair records per grain,
+// and all columns at once doubled the writer's memory.
 void write_pair_records(hid_t f, const char* name, const PairSource& each, MPI_Comm comm) {
   hsize_t np = 0;
   each([&](const PairRecord&) { ++np; });

@@ -40,9 +40,6 @@ Vec3 branch_of(const ParticleStore& s, std::size_t i, std::size_t j, const Domai
   return s.x[i] - partner_position(s, i, j, d);
 }
 
-}  // namespace
-
-namespace {
 // Calls f(b) for every free owned grain b binned in the 27 cells around mover copy m (its partners this
 // pass).
 template <class F>
