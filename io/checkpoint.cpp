@@ -257,11 +257,6 @@ PairSource records_of(const std::vector<PairRecord>& recs) {
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const RestartState& local, const CheckpointMeta& meta,
-                      MPI_Comm comm) {
-  write_checkpoint(path, CheckpointSource{local, local.size(), records_of(local.pairs), local}, meta, comm);
-}
-
 void write_checkpoint(const std::string& path, const CheckpointSource& src, const CheckpointMeta& meta,
                       MPI_Comm comm) {
   const ParticleFields& particles = src.particles;

@@ -39,9 +39,6 @@ struct CheckpointSource {
 // Collective.
 void write_checkpoint(const std::string& path, const CheckpointSource& src, const CheckpointMeta& meta,
                       MPI_Comm comm);
-// Collective. `local` is this rank's capture().
-void write_checkpoint(const std::string& path, const RestartState& local, const CheckpointMeta& meta,
-                      MPI_Comm comm);
 // Collective; every rank reads the whole state (restore() keeps its part). Throws CheckpointError.
 RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointMeta* meta = nullptr);
 // Cheap validation (opens the file, checks `complete` and the format version; no checksum pass).
