@@ -170,7 +170,6 @@ zip = {{ "run.timestep" = [1e-7] }}
           last["dump_every"] == 2500 and last["checkpoint_every"] == 250000, str(runs[-1]["cadence"]))
     shown = re.findall(r"run\.dump_every=(\d+)", p.stdout)
     check("plan prints every run's derived interval", len(shown) == len(runs), f"({len(shown)} of {len(runs)})")
-    # A swept interval and a scaled one for the same key: a config error at the sweep's line.
     # A time step sid would refuse: E 5 GPa at 316 m/s with dt 1e-6 s is 14.6 % of the paper's tau_c 6.848e-6 s
     # (Table "youngs": 1e-7 s is its 1.46 %).
     bad = text.replace("[[sweep]]\nzip", '[[sweep]]\nproduct = { "species.0.youngs_modulus" = [5e9], "impact.v0" = [316.0] }\n'
@@ -181,6 +180,7 @@ zip = {{ "run.timestep" = [1e-7] }}
                                          p.stdout)]
     check("a time step above 2 % of tau_c at v0 is flagged", any(abs(t / 6.848e-6 - 1) < 0.005 for t in taus),
           str(taus))
+    # A swept interval and a scaled one for the same key: a config error at the sweep's line.
     line = text.count("\n") + 1
     open(path, "a").write('[[sweep]]\nproduct = { "run.dump_every" = [10] }\n')
     p, _ = plan(path, "cadence_bad")

@@ -62,17 +62,23 @@ def per_grain(r, code):
     return (r["medians"][f"{code}_rss_kB"] - tiny["medians"][f"{code}_rss_kB"]) * 1024 / (r["particles"] - tiny["particles"])
 
 
+def per_cpu(x, scale=1.0):
+    """A per-CPU-second figure, or n/a: LIGGGHTS 3.8.0 logs no CPU use on one rank (bench_vs_liggghts records 0)."""
+    return f"{x / scale:.2f}" if x else "n/a"
+
+
 print("\n| quantity | sid | LIGGGHTS 3.8.0 | ratio | issue target |\n|---|---|---|---|---|")
 for key, target in [("10k", ">= 3"), ("100k", ">= 3"), ("big", ">= 4 (589k)")]:
     if key not in rows:
         continue
     m = rows[key]["medians"]
     print(f"| settled {rows[key]['particles']} grains, 1 rank, M particle-steps/s (per CPU s) | "
-          f"{m['sid'] / 1e6:.2f} ({m['sid_cpu'] / 1e6:.2f}) | {m['liggghts'] / 1e6:.2f} ({m['liggghts_cpu'] / 1e6:.2f}) | "
-          f"**{rows[key]['ratio']:.2f}** ({rows[key]['ratio_cpu']:.2f}) | {target} |")
+          f"{m['sid'] / 1e6:.2f} ({per_cpu(m['sid_cpu'], 1e6)}) | {m['liggghts'] / 1e6:.2f} "
+          f"({per_cpu(m['liggghts_cpu'], 1e6)}) | **{rows[key]['ratio']:.2f}** ({per_cpu(rows[key]['ratio_cpu'])}) | "
+          f"{target} |")
 ws, wl = wave["medians"], twin["medians"]
 print(f"| wave / settled cost per particle-step, {wave['particles']} grains, {a.wave_speed:g} m/s, {a.wave_steps} steps "
-      f"(per CPU s) | **{wl['sid'] / ws['sid']:.2f}** ({wl['sid_cpu'] / ws['sid_cpu'] if ws['sid_cpu'] else 0:.2f}) | "
+      f"(per CPU s) | **{wl['sid'] / ws['sid']:.2f}** ({per_cpu(wl['sid_cpu'] / ws['sid_cpu'] if ws['sid_cpu'] else 0)}) | "
       f"{wl['liggghts'] / ws['liggghts']:.2f} | | <= 1.1 |")
 for key in [k for k in ("100k", "big") if k in rows]:
     s, g = per_grain(rows[key], "sid"), per_grain(rows[key], "liggghts")
