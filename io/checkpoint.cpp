@@ -218,7 +218,8 @@ std::string metadata_record(const MetaScalars& m) {
 
 // One column at a time, each freed before the next: a settled bed holds about 2 pair records per grain,
 // and all columns at once doubled the writer's memory.
-void write_pair_records(hid_t f, const char* name, const PairSource& each, MPI_Comm comm) {
+// Returns this rank's record count.
+std::uint64_t write_pair_records(hid_t f, const char* name, const PairSource& each, MPI_Comm comm) {
   hsize_t np = 0;
   each([&](const PairRecord&) { ++np; });
   hsize_t off = 0, total = 0;
@@ -247,6 +248,7 @@ void write_pair_records(hid_t f, const char* name, const PairSource& each, MPI_C
   });
   write_block(g, "history", H5T_NATIVE_DOUBLE, h.data(), np, 6, off, total);
   attr(f, name, H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
+  return np;
 }
 
 PairSource records_of(const std::vector<PairRecord>& recs) {
@@ -261,8 +263,6 @@ void write_checkpoint(const std::string& path, const CheckpointSource& src, cons
                       MPI_Comm comm) {
   const ParticleFields& particles = src.particles;
   const RestartState& st = src.rest;
-  std::uint64_t n_pairs = 0;
-  src.pairs([&](const PairRecord&) { ++n_pairs; });
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const std::string tmp = path + ".tmp";
@@ -288,7 +288,7 @@ void write_checkpoint(const std::string& path, const CheckpointSource& src, cons
         }
       });
     }
-    write_pair_records(f, "pairs", src.pairs, comm);
+    const std::uint64_t n_pairs = write_pair_records(f, "pairs", src.pairs, comm);
     write_pair_records(f, "mover_contacts", records_of(st.movers), comm);
     layout(comm, n, off, total);
     string_attr(f, "format", kFormat);
