@@ -434,7 +434,12 @@ void read_prepare(const toml::table& root, const std::string& path, const std::f
   if (const toml::table* t = sub_table(root, "prepare", path)) {
     TableReader r(*t, "prepare", path);
     PrepareSpec p;
-    p.preset = r.string("preset").value_or("medium");
+    const std::optional<std::string> preset = r.string("preset");
+    p.preset = preset.value_or("medium");
+    p.fill_given = preset.has_value();
+    for (const char* k :
+         {"fill_friction", "fill_rolling_friction", "fill_restitution", "fill_rolling_damping"})
+      if (t->contains(k)) p.fill_given = true;
     try {
       p.fill = preset_recipe(p.preset);
     } catch (const std::invalid_argument&) {
@@ -483,6 +488,7 @@ void read_prepare(const toml::table& root, const std::string& path, const std::f
     p.settle_max_speed = r.non_negative("settle_max_speed", 0);
     p.settle_mean_kinetic = r.non_negative("settle_mean_kinetic", 0);
     p.settle_unbalanced = r.non_negative("settle_unbalanced", 0);
+    p.fill_unbalanced = r.non_negative("fill_unbalanced", 0);
     p.settle_damping_time = r.non_negative("settle_damping_time", -1);
     if (auto m = r.integer("max_steps")) {
       if (*m < 1) r.fail("max_steps", "must be >= 1");

@@ -178,6 +178,10 @@ const std::vector<SchemaEntry>& config_schema() {
          "settled when the mean kinetic energy per particle stays below this"},
         {"prepare", "settle_unbalanced", "float", "-", "0.02",
          "settled when sum |F_net| / sum m g of the free grains is below this (static balance)"},
+        {"prepare", "fill_unbalanced", "float", "-", "0.1",
+         "the fill (and a resettle's relax) ends, landed and damped, when sum |F_net| / sum m g is below "
+         "this "
+         "(at rest before the final material locks the bed)"},
         {"prepare", "settle_damping_time", "float", "s", "0.01",
          "settle stage: viscous damping F -= gamma v with gamma = m / this (largest grain; 0 = off)"},
         {"prepare", "max_steps", "integer", "steps", "400000", "limit per stage; reaching it is an error"},
@@ -185,8 +189,8 @@ const std::vector<SchemaEntry>& config_schema() {
          "grains with centres below floor + this are frozen: the rough floor of the piston runs"},
         {"prepare", "from", "string", "-", "none",
          "an existing bed (data file, dump or sid checkpoint): skip the fill, apply this material, resettle "
-         "in "
-         "the bed's channel (box; a checkpoint's walls, periodicity and floor raft) with frictionless walls"},
+         "in the bed's channel (box; a checkpoint's walls, periodicity and floor raft): at rest at the bed's "
+         "fill friction first (its recorded recipe, or preset / fill_* given here), then settled"},
         {"prepare", "shave", "bool", "-", "true (false with from)",
          "delete grains above the target height after the fill"},
         {"generate", "pattern", "string", "-", "random",

@@ -55,6 +55,27 @@ void take_bed_channel(RunConfig& cfg, StartState& from, bool quiet) {
     std::printf("sid prepare: resettle in the bed's channel: %s\n", describe_bed_geometry(cfg, g).c_str());
 }
 
+// What a bed's pour recorded about itself (bed.h5 of sid prepare); empty for data files and older beds.
+nlohmann::json bed_record(const StartState& from) {
+  if (from.meta.extra_json.empty()) return nlohmann::json::object();
+  const nlohmann::json j = nlohmann::json::parse(from.meta.extra_json, nullptr, false);
+  return j.is_object() ? j : nlohmann::json::object();
+}
+
+// The friction a resettle relaxes at: the config's recipe when it gives a preset or fill_* keys, else the
+// one the bed was poured with, else the medium preset's. Says which.
+FillRecipe resettle_recipe(const PrepareSpec& P, const nlohmann::json& bed, bool quiet) {
+  const std::optional<FillRecipe> recorded = recipe_from_json(bed.value("fill_recipe", nlohmann::json{}));
+  const FillRecipe r = P.fill_given || !recorded ? P.fill : *recorded;
+  const char* whose = P.fill_given ? "the config's [prepare] recipe"
+                      : recorded   ? "the bed's fill recipe"
+                                   : "the medium preset's recipe (the bed records none)";
+  if (!quiet)
+    std::printf("sid prepare: relax at %s: mu %.3g, mu_r %.3g, e %.3g, eta_r %.3g, then the final material\n",
+                whose, r.friction, r.rolling_friction, r.restitution, r.rolling_damping);
+  return r;
+}
+
 void print_banner(const RunConfig& cfg, const PreparePlan& plan, const FillLattice& lat, std::int64_t placed,
                   int ranks) {
   const PrepareSpec& P = *cfg.prepare;
@@ -93,8 +114,11 @@ int prepare_command(const PrepareOptions& opt, MPI_Comm comm) {
     if (P.from.empty()) fill_radii(cfg, from.r_min, from.r_max);
     if (!cfg.skin_given) cfg.sim.skin = 0.5 * from.r_max;
     cfg.sim.lost = LostPolicy::kDelete;  // grains bouncing over an end wall during the fill are counted
-    // Materials of the two stages: the fill recipe, then the final material.
-    const MaterialTable fill_mt(cfg.species, fill_interaction(cfg.interaction, P.fill));
+    // Materials of the two stages: the fill recipe (a resettle: the one its bed was poured with), then the
+    // final material.
+    const nlohmann::json bed = bed_record(from);
+    const FillRecipe recipe = P.from.empty() ? P.fill : resettle_recipe(P, bed, quiet);
+    const MaterialTable fill_mt(cfg.species, fill_interaction(cfg.interaction, recipe));
     const MaterialTable final_mt(cfg.species, cfg.interaction);
     const PreparePlan plan =
         plan_preparation(P, cfg.species, d, cfg.sim.gravity.norm(), fill_mt, final_mt, cfg.sim.wall_species,
@@ -105,8 +129,9 @@ int prepare_command(const PrepareOptions& opt, MPI_Comm comm) {
     std::int64_t placed = 0;  // grains at the start of the fill or resettle (a resumed one: as it was then)
     StartState resumed =
         opt.resume ? read_stage_checkpoint(out, cfg, comm, runner_state, placed) : StartState{};
-    const std::string first_stage = P.from.empty() ? "fill" : "settle";
-    const bool filling = (opt.resume ? runner_state.value("stage", first_stage) : first_stage) == "fill";
+    const std::string first_stage = P.from.empty() ? "fill" : "relax";
+    const std::string stage = opt.resume ? runner_state.value("stage", first_stage) : first_stage;
+    const bool filling = stage == "fill" || stage == "relax";
     StopSignalScope stop_signals;
     Simulation sim(cfg.sim, filling ? fill_mt : final_mt);
     const std::unique_ptr<DomainExchange> exchange = make_exchange(comm, cfg, d, from.r_max);
@@ -123,15 +148,15 @@ int prepare_command(const PrepareOptions& opt, MPI_Comm comm) {
     release_start_particles(resumed);
     if (!opt.resume) placed = in_store;
     if (!quiet) print_banner(cfg, plan, lat, in_store, cm.size());
-    PrepareLog log(out, sim, root, opt.resume);
+    PrepareLog log(out, sim, cm, opt.resume);
     auto log_row = [&log](const char* stage, const GlobalSettle& gs) { log(stage, gs); };
     FillStage fill(plan, lat.column_top, d.lo[2], final_mt, P.shave, cm, log_row, quiet);
+    RelaxStage relax(plan, fill_mt, final_mt, cm, log_row, quiet);
     SettleStage settle(plan, cm, log_row, quiet);
-    // A swapped bed relaxes with frictionless walls: their friction locks the stiffened bed's expansion
-    // (measured in docs/preparation.md); the walls get it back, at rest, once the bed has settled.
-    if (!P.from.empty()) settle.use_materials(final_mt.with_frictionless_walls(), final_mt);
+    // A resettle repeats a pour's last two steps with the new grain: at rest at the fill friction (relax),
+    // then settled with the final material (docs/preparation.md, issue 15).
     Runner runner(sim, cm, RunnerOptions{quiet, cfg.progress_seconds});
-    if (P.from.empty()) runner.add_stage(fill);
+    runner.add_stage(P.from.empty() ? static_cast<Stage&>(fill) : relax);
     runner.add_stage(settle);
     try {
       if (opt.resume) runner.restore(runner_state);
@@ -150,14 +175,18 @@ int prepare_command(const PrepareOptions& opt, MPI_Comm comm) {
     }
     stop_signals.release();
     freeze_floor_raft(sim, d.lo[2], plan.raft);  // the rough floor of the piston runs
-    const PrepareRecord rec{opt.config,
-                            P.from.empty() ? P.preset : "resettle",
-                            P.from.empty() ? preset_target_phi(P.preset) : 0.0,
-                            placed,
-                            fill.steps(),
-                            settle.steps(),
-                            settle.intervals(),
-                            settle.last()};
+    PrepareRecord rec;
+    rec.config_path = opt.config;
+    rec.preset = P.from.empty() ? P.preset : "resettle";
+    rec.target_phi = P.from.empty() ? preset_target_phi(P.preset) : 0.0;
+    rec.placed = placed;
+    rec.fill_steps = fill.steps();
+    rec.settle_steps = settle.steps();
+    rec.intervals = settle.intervals();
+    rec.last = settle.last();
+    rec.fill_recipe = recipe_json(recipe);
+    rec.bed_preset = P.from.empty() ? P.preset : (P.fill_given ? P.preset : bed.value("bed_preset", ""));
+    rec.relax_steps = relax.steps();
     write_prepared_bed(out, cfg, plan, sim, *exchange, comm, runner, rec, quiet);
     return 0;
   });

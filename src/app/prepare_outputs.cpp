@@ -19,20 +19,41 @@ namespace sid {
 
 namespace fs = std::filesystem;
 
-PrepareLog::PrepareLog(const fs::path& dir, const Simulation& sim, bool root, bool append) : sim_(sim) {
+PrepareLog::PrepareLog(const fs::path& dir, const Simulation& sim, Communicator& cm, bool append)
+    : sim_(sim), cm_(cm) {
+  const bool root = cm.rank() == 0;
   if (!root) return;
   log_.open(dir / "prepare_log.csv", append ? std::ios::app : std::ios::trunc);
   log_.precision(8);
   if (!append)
     log_ << "stage,step,time_s,max_speed_m_per_s,mean_kinetic_J,mean_vz_m_per_s,moving,unbalanced,"
-            "top_centre_m,grains\n";
+            "top_centre_m,grains,sxx_over_szz_lower,szz_over_weight_lower,sxx_over_szz_middle,"
+            "szz_over_weight_middle,sxx_over_szz_upper,szz_over_weight_upper\n";
 }
 
 void PrepareLog::operator()(const char* stage, const GlobalSettle& gs) {
+  // The stress state in thirds of the bed (middle half of the length): the lateral ratio the contacts lock in
+  // and the share of the weight above they carry (docs/preparation.md reads the fill and settle from these).
+  const Domain& d = sim_.settings().domain;
+  const double xl = d.lo[0] + 0.25 * d.length(0), xh = d.hi[0] - 0.25 * d.length(0);
+  StressBands b = stress_bands(sim_, d.lo[2], gs.top, 3, xl, xh);
+  cm_.sum(b.stress_zz);
+  cm_.sum(b.stress_xx);
+  cm_.sum(b.weight_above);
+  const double h = (gs.top - d.lo[2]) / 3, vol = (xh - xl) * d.length(1) * h;
+  const double area = d.length(0) * d.length(1);
+  std::string bands;
+  for (int k = 0; k < 3; ++k) {
+    char cell[64] = ",nan,nan";  // no contacts in the band yet (the column still falling)
+    if (b.stress_zz[k] != 0 && b.weight_above[k] > 0)
+      std::snprintf(cell, sizeof cell, ",%.6g,%.6g", b.stress_xx[k] / b.stress_zz[k],
+                    b.stress_zz[k] / vol / (b.weight_above[k] / area));
+    bands += cell;
+  }
   if (!log_.is_open()) return;
   log_ << stage << "," << sim_.counters().step << "," << sim_.counters().time << "," << gs.max_speed << ","
        << gs.mean_kinetic << "," << gs.mean_vz << "," << gs.moving << "," << gs.unbalanced << "," << gs.top
-       << "," << gs.free << std::endl;
+       << "," << gs.free << bands << std::endl;
 }
 
 std::string stage_checkpoint_path(const fs::path& dir) {
@@ -182,7 +203,12 @@ void write_prepared_bed(const fs::path& dir, const RunConfig& cfg, const Prepare
   {  // the bed with every contact history, for `[run] initial = "bed.h5"` or another `[prepare] from`
     CheckpointMeta meta;
     meta.config_text = config_echo(cfg);
-    meta.extra_json = nlohmann::json{{"command", "prepare"}, {"preset", rec.preset}}.dump();
+    meta.extra_json = nlohmann::json{
+        {"command", "prepare"},
+        {"preset", rec.preset},
+        {"bed_preset", rec.bed_preset},
+        {"fill_recipe",
+         rec.fill_recipe}}.dump();
     write_simulation_checkpoint((dir / "bed.h5").string(), sim, meta, comm);
   }
   const DumpFrame frame = gather_frame(dump_frame(sim), cm);
@@ -204,7 +230,10 @@ void write_prepared_bed(const fs::path& dir, const RunConfig& cfg, const Prepare
   j["grains"] = n_final;
   j["ranks"] = cm.size();
   j["timestep_s"] = plan.dt;
+  j["bed_preset"] = rec.bed_preset;
+  j["fill_recipe"] = rec.fill_recipe;
   j["fill_steps"] = rec.fill_steps;
+  j["relax_steps"] = rec.relax_steps;
   j["settle_steps"] = rec.settle_steps;
   j["settle_intervals"] = rec.intervals;
   j["final_max_speed_m_per_s"] = rec.last.max_speed;

@@ -17,14 +17,16 @@
 
 namespace sid {
 
-// One row per fill / settle block (flushed: the log shows the progress of long preparations).
+// One row per fill / relax / settle block (flushed: the log shows the progress of long preparations), with
+// the stress state by thirds of the bed (collective: every rank calls it, rank 0 writes).
 class PrepareLog {
  public:
-  PrepareLog(const std::filesystem::path& dir, const Simulation& sim, bool root, bool append);
+  PrepareLog(const std::filesystem::path& dir, const Simulation& sim, Communicator& cm, bool append);
   void operator()(const char* stage, const GlobalSettle& gs);
 
  private:
   const Simulation& sim_;
+  Communicator& cm_;
   std::ofstream log_;
 };
 
@@ -42,6 +44,9 @@ struct PrepareRecord {
   std::uint64_t fill_steps = 0, settle_steps = 0;
   int intervals = 0;
   GlobalSettle last;
+  nlohmann::json fill_recipe;     // the friction the bed came to rest at before the final material
+  std::string bed_preset;         // the preset of the pour the bed comes from ("" when not known)
+  std::uint64_t relax_steps = 0;  // a resettle's relax stage
 };
 
 // Measures the settled bed (slice and Voronoi packing, overlaps and vertical stress against depth) and writes

@@ -44,6 +44,7 @@ PreparePlan plan_preparation(const PrepareSpec& P, const std::vector<Species>& s
   p.v_tol = P.settle_max_speed > 0 ? P.settle_max_speed : 0.02 * std::sqrt(g * r_max);
   p.ke_tol = P.settle_mean_kinetic > 0 ? P.settle_mean_kinetic : 1e-4 * m_ref * g * r_max;
   p.unbalanced_tol = P.settle_unbalanced > 0 ? P.settle_unbalanced : 0.02;
+  p.fill_unbalanced_tol = P.fill_unbalanced > 0 ? P.fill_unbalanced : 0.1;
   // Background damping of the settle stage: a tall bed otherwise rings in its vertical breathing mode for
   // many zeroing intervals. gamma = m / tau with the largest grain's mass.
   const double tau_damp = P.settle_damping_time >= 0 ? P.settle_damping_time : 0.01;

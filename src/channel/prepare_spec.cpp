@@ -33,6 +33,25 @@ FillRecipe preset_recipe(const std::string& preset) {
   throw std::invalid_argument("unknown preset '" + preset + "' (loose, medium or compact)");
 }
 
+nlohmann::json recipe_json(const FillRecipe& r) {
+  return {{"friction", r.friction},
+          {"rolling_friction", r.rolling_friction},
+          {"restitution", r.restitution},
+          {"rolling_damping", r.rolling_damping},
+          {"speed_at_base_radius", r.speed_at_base_radius}};
+}
+
+std::optional<FillRecipe> recipe_from_json(const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("friction")) return std::nullopt;
+  FillRecipe r;
+  r.friction = j.at("friction").get<double>();
+  r.rolling_friction = j.at("rolling_friction").get<double>();
+  r.restitution = j.at("restitution").get<double>();
+  r.rolling_damping = j.at("rolling_damping").get<double>();
+  r.speed_at_base_radius = j.value("speed_at_base_radius", r.speed_at_base_radius);
+  return r;
+}
+
 double preset_target_phi(const std::string& preset) {
   if (preset == "loose") return 0.55;
   if (preset == "medium") return 0.59;

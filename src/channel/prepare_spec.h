@@ -2,6 +2,7 @@
 // What `sid prepare` builds: a channel filled by fast deposition, settled, shaved and measured.
 // See docs/preparation.md for the method and how the presets reach their packing fractions.
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,10 @@ struct FillRecipe {
   double speed_at_base_radius = 0.5;  // m/s start speed of the column at R = 1.25 mm, scaled by R / 1.25 mm
 };
 
+// A recipe as a bed records it (bed.h5 meta, summary.json) and reads it back (nullopt: none recorded).
+nlohmann::json recipe_json(const FillRecipe& r);
+std::optional<FillRecipe> recipe_from_json(const nlohmann::json& j);
+
 // Preset recipes: "loose", "medium", "compact"; throws std::invalid_argument for another name.
 FillRecipe preset_recipe(const std::string& preset);
 // Target Voronoi phi0 of a preset (monodisperse base material).
@@ -25,6 +30,7 @@ double preset_target_phi(const std::string& preset);
 struct PrepareSpec {
   std::string preset = "medium";
   FillRecipe fill;
+  bool fill_given = false;  // preset or a fill_* material key given (a resettle otherwise takes the bed's)
   std::vector<double> fractions;  // number fraction per species (normalised); empty = first species only
   double lattice_spacing = 1.1;   // start lattice pitch in diameters of the largest grain
   std::uint64_t seed = 1;
@@ -35,6 +41,7 @@ struct PrepareSpec {
   double settle_max_speed = 0;
   double settle_mean_kinetic = 0;
   double settle_unbalanced = 0;
+  double fill_unbalanced = 0;       // the fill ends in this static balance (sum |F_net| / sum m g); 0 = 0.1
   double settle_damping_time = -1;  // m / gamma of the settle stage's viscous damping (s); -1 = 0.01, 0 = off
                                     // // sum |F_net| / sum m g of the free grains (static balance); 0 = 0.02
   std::uint64_t max_steps = 400000;  // fill + settle, per stage; reaching it is an error

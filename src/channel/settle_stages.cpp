@@ -50,22 +50,33 @@ double FillStage::steps_left(std::uint64_t in_block) const {
 bool FillStage::done(Simulation& sim) {
   steps_ += plan_.fill_block;
   const GlobalSettle gs = global_settle(sim, comm_, plan_.v_tol);
-  if (log_) log_("fill", gs);
+  if (log_) log_(landed_ ? "fill_rest" : "fill", gs);
   // Landed: fewer than 1 in 100 grains still move faster than a tenth of the arrival speed (a few splashed
   // grains may still fly; those above the bed are shaved, the rest land while settling).
   const std::int64_t n_fast = comm_.sum_all(count_faster(sim, 0.1 * v_arrive_));
   // Not before the top of the column can have arrived (a column released at rest has nothing fast yet).
   const double g = std::max(plan_.gravity, 1e-12);
   const bool arrived = static_cast<double>(steps_) * plan_.dt >= (v_arrive_ - plan_.speed) / g;
-  if (arrived && n_fast * 100 <= gs.free) return true;
+  if (!landed_ && arrived && n_fast * 100 <= gs.free) {
+    // Landed: the bed still rings from the impact (a stiff bed over-compressed by up to 2x its weight while
+    // its grains are already slow). The final material would lock that state in (docs/preparation.md), so
+    // the bed is shaved now and comes to rest in static balance at the fill's friction, damped, first.
+    landed_ = true;
+    shave(sim);
+    sim.set_viscous(plan_.gamma);
+  }
+  if (landed_ && gs.unbalanced < plan_.fill_unbalanced_tol) return true;
   if (steps_ >= plan_.max_steps)
     throw CollectiveError(
         "the fill did not land within [prepare] max_steps = " + std::to_string(plan_.max_steps) + " steps");
   return false;
 }
 
-void FillStage::leave(Simulation& sim) {
-  sim.set_materials(final_mt_);  // as the decks reset e and eta_r after the pour
+void FillStage::resume(Simulation& sim) {
+  if (landed_) sim.set_viscous(plan_.gamma);
+}
+
+void FillStage::shave(Simulation& sim) {
   if (!shave_) return;
   const std::int64_t gone = comm_.sum_all(static_cast<std::int64_t>(sim.remove_above(plan_.shave_z)));
   if (!quiet_)
@@ -73,19 +84,57 @@ void FillStage::leave(Simulation& sim) {
                 static_cast<unsigned long long>(steps_), static_cast<long long>(gone), plan_.shave_z);
 }
 
+void FillStage::leave(Simulation& sim) {
+  sim.set_materials(final_mt_);  // as the decks reset e and eta_r after the pour
+  if (!quiet_)
+    std::printf("sid prepare: at rest at the fill friction after %llu steps\n",
+                static_cast<unsigned long long>(steps_));
+}
+
+void RelaxStage::enter(Simulation& sim) {
+  sim.set_materials(relax_mt_);
+  sim.set_viscous(plan_.gamma);
+}
+
+void RelaxStage::resume(Simulation& sim) {
+  sim.resume_materials(relax_mt_);  // the checkpoint's forces are of this material
+  sim.set_viscous(plan_.gamma);
+}
+
+double RelaxStage::steps_left(std::uint64_t in_block) const {
+  return static_cast<double>(plan_.fill_block) * 3.0 - static_cast<double>(steps_ + in_block);
+}
+
+bool RelaxStage::done(Simulation& sim) {
+  steps_ += plan_.fill_block;
+  const GlobalSettle gs = global_settle(sim, comm_, plan_.v_tol);
+  if (log_) log_("relax", gs);
+  if (steps_ >= 3 * plan_.fill_block && gs.unbalanced < plan_.fill_unbalanced_tol) return true;
+  if (steps_ >= plan_.max_steps)
+    throw CollectiveError(
+        "the swapped bed did not come to rest at its fill friction within [prepare] "
+        "max_steps = " +
+        std::to_string(plan_.max_steps) + " steps (unbalanced force " + std::to_string(gs.unbalanced) + ")");
+  return false;
+}
+
+void RelaxStage::leave(Simulation& sim) {
+  sim.set_materials(final_mt_);
+  if (!quiet_)
+    std::printf("sid prepare: at rest at the fill friction after %llu steps\n",
+                static_cast<unsigned long long>(steps_));
+}
+
 void SettleStage::enter(Simulation& sim) {
   sim.set_viscous(plan_.gamma);
-  if (materials_) sim.set_materials(materials_->first);
 }
 
 void SettleStage::resume(Simulation& sim) {
   sim.set_viscous(plan_.gamma);
-  if (materials_) sim.resume_materials(materials_->first);  // the checkpoint's forces are of this material
 }
 
 void SettleStage::leave(Simulation& sim) {
   sim.set_viscous(0.0);
-  if (materials_) sim.set_materials(materials_->second);
 }
 
 double SettleStage::steps_left(std::uint64_t in_block) const {

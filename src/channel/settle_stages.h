@@ -3,7 +3,6 @@
 // interval until the bed is still and in static balance). docs/preparation.md gives the criteria.
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <string>
 #include <utility>
 
@@ -23,8 +22,9 @@ GlobalSettle global_settle(const Simulation& sim, Communicator& comm, double v_t
 // Called with the stage name and the indicators after every block (the preparation log).
 using SettleLog = std::function<void(const char* stage, const GlobalSettle&)>;
 
-// The column falls until fewer than 1 in 100 grains move faster than a tenth of the arrival speed; then the
-// final material applies, the settle damping switches on, and grains above the target height are shaved.
+// The column falls until fewer than 1 in 100 grains move faster than a tenth of the arrival speed; then
+// grains above the target height are shaved and the bed comes to rest with the settle damping on until its
+// contacts balance its weight to plan.fill_unbalanced_tol; then the final material applies.
 class FillStage : public Stage {
  public:
   FillStage(const PreparePlan& plan, double column_top, double floor_z, MaterialTable final_mt, bool shave,
@@ -34,15 +34,54 @@ class FillStage : public Stage {
   bool done(Simulation& sim) override;
   void leave(Simulation& sim) override;
   double steps_left(std::uint64_t in_block) const override;
-  nlohmann::json state() const override { return {{"fill_steps", steps_}}; }
-  void restore(const nlohmann::json& j) override { steps_ = j.at("fill_steps").get<std::uint64_t>(); }
+  void resume(Simulation& sim) override;
+  nlohmann::json state() const override { return {{"fill_steps", steps_}, {"landed", landed_}}; }
+  void restore(const nlohmann::json& j) override {
+    steps_ = j.at("fill_steps").get<std::uint64_t>();
+    landed_ = j.value("landed", false);
+  }
   std::uint64_t steps() const { return steps_; }
 
  private:
+  void shave(Simulation& sim);  // grains above the target height go (the decks' delete_atoms)
   PreparePlan plan_;
   double v_arrive_ = 0, expected_ = 0;
   MaterialTable final_mt_;
   bool shave_;
+  Communicator& comm_;
+  SettleLog log_;
+  bool quiet_;
+  std::uint64_t steps_ = 0;
+  bool landed_ = false;  // landed, damped, waiting for static balance at the fill's friction
+};
+
+// A resettle's first stage, the last step of a pour repeated with the new grain: the swapped bed comes to
+// rest in static balance at its fill recipe's friction (damped), so that the final material locks the state a
+// fresh pour of the new grain locks (docs/preparation.md, issue 15); then the final material applies.
+class RelaxStage : public Stage {
+ public:
+  RelaxStage(const PreparePlan& plan, MaterialTable relax_mt, MaterialTable final_mt, Communicator& comm,
+             SettleLog log, bool quiet)
+      : plan_(plan),
+        relax_mt_(std::move(relax_mt)),
+        final_mt_(std::move(final_mt)),
+        comm_(comm),
+        log_(std::move(log)),
+        quiet_(quiet) {}
+  std::string name() const override { return "relax"; }
+  void enter(Simulation& sim) override;
+  void resume(Simulation& sim) override;
+  std::uint64_t block_steps(const Simulation&) const override { return plan_.fill_block; }
+  bool done(Simulation& sim) override;
+  void leave(Simulation& sim) override;
+  double steps_left(std::uint64_t in_block) const override;
+  nlohmann::json state() const override { return {{"relax_steps", steps_}}; }
+  void restore(const nlohmann::json& j) override { steps_ = j.at("relax_steps").get<std::uint64_t>(); }
+  std::uint64_t steps() const { return steps_; }
+
+ private:
+  PreparePlan plan_;
+  MaterialTable relax_mt_, final_mt_;
   Communicator& comm_;
   SettleLog log_;
   bool quiet_;
@@ -55,11 +94,6 @@ class SettleStage : public Stage {
  public:
   SettleStage(const PreparePlan& plan, Communicator& comm, SettleLog log, bool quiet)
       : plan_(plan), comm_(comm), log_(std::move(log)), quiet_(quiet) {}
-  // A material for the settle only (`during`), replaced by `after` when the bed has settled (a resettle:
-  // frictionless walls while the swapped bed relaxes, docs/preparation.md).
-  void use_materials(MaterialTable during, MaterialTable after) {
-    materials_ = {std::move(during), std::move(after)};
-  }
   std::string name() const override { return "settle"; }
   void enter(Simulation& sim) override;
   void resume(Simulation& sim) override;
@@ -81,7 +115,6 @@ class SettleStage : public Stage {
   std::uint64_t steps_ = 0;
   int intervals_ = 0;
   GlobalSettle last_;
-  std::optional<std::pair<MaterialTable, MaterialTable>> materials_;
 };
 
 // The rough floor: free grains below floor_z + plan.raft are frozen at rest (the piston runs' floor raft);

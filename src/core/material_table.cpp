@@ -20,14 +20,6 @@ MaterialTable::MaterialTable(const std::vector<Species>& species, const Interact
       c.rolling_damping = ip.rolling_damping;
       c.cohesion = ip.cohesion_energy_density;
     }
-  wall_table_ = table_;
-}
-
-MaterialTable MaterialTable::with_frictionless_walls() const {
-  MaterialTable m = *this;
-  for (PairConstants& c : m.wall_table_) c.friction = 0.0;
-  m.frictionless_walls_ = true;
-  return m;
 }
 
 }  // namespace sid

@@ -39,12 +39,8 @@ class MaterialTable {
 
   int species_count() const { return n_; }
   const PairConstants& pair(int a, int b) const { return table_[a * n_ + b]; }
-  // A grain of species a on a wall made of species w: pair(a, w) unless the walls are frictionless.
-  const PairConstants& wall(int a, int w) const { return wall_table_[a * n_ + w]; }
-  // The same table with frictionless walls (mu 0 on every wall contact; grains keep theirs): the resettle
-  // of a swapped bed (docs/preparation.md: end-wall friction locks the stiffened bed's relaxation).
-  MaterialTable with_frictionless_walls() const;
-  bool frictionless_walls() const { return frictionless_walls_; }
+  // A grain of species a on a wall made of species w: the pair constants of (a, w).
+  const PairConstants& wall(int a, int w) const { return table_[a * n_ + w]; }
   const Species& species(int a) const { return species_[a]; }
   const InteractionParams& interaction() const { return ip_; }
 
@@ -53,8 +49,6 @@ class MaterialTable {
   std::vector<Species> species_;
   InteractionParams ip_;
   std::vector<PairConstants> table_;
-  std::vector<PairConstants> wall_table_;
-  bool frictionless_walls_ = false;
 };
 
 }  // namespace sid

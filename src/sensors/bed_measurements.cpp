@@ -57,10 +57,36 @@ OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double
   return o;
 }
 
+StressBands stress_bands(const Simulation& sim, double floor, double top, int n, double x_lo, double x_hi) {
+  StressBands b;
+  b.stress_zz.assign(n, 0.0);
+  b.stress_xx.assign(n, 0.0);
+  b.weight_above.assign(n, 0.0);
+  const ParticleStore& s = sim.store();
+  const Domain& d = sim.settings().domain;
+  const double h = (top - floor) / n, g = sim.settings().gravity.norm();
+  for (std::size_t i = 0; i < s.n_owned(); ++i)
+    for (int k = 0; k < n; ++k)
+      if (s.x[i][2] > floor + (k + 0.5) * h) b.weight_above[k] += s.mass[i] * g;
+  for (const ContactRecord& c : sim.contacts_now()) {
+    if (c.j < 0 || s.mover(c.i) || s.mover(c.j)) continue;
+    const std::size_t i = c.i, j = c.j;
+    const std::size_t lo = s.id[i] < s.id[j] ? i : j;
+    if (lo >= s.n_owned() || (s.frozen(i) && s.frozen(j))) continue;
+    const Vec3 pi = image_position(s, i, d), pj = image_position(s, j, d);
+    const Vec3 m = 0.5 * (pi + pj);
+    const int k = static_cast<int>(std::floor((m[2] - floor) / h));
+    if (k < 0 || k >= n || m[0] < x_lo || m[0] >= x_hi) continue;
+    b.stress_zz[k] += c.force_i[2] * (pi[2] - pj[2]);
+    b.stress_xx[k] += c.force_i[0] * (pi[0] - pj[0]);
+  }
+  return b;
+}
+
 SettleState settle_state(const Simulation& sim) {
   SettleState st;
   const ParticleStore& s = sim.store();
-  const double g = sim.settings().gravity.norm();
+  const double g = sim.settings().gravity.norm(), gamma = sim.settings().viscous;
   for (std::size_t i = 0; i < s.n_owned(); ++i) {
     if (s.frozen(i)) continue;
     const double v2 = s.v[i].squaredNorm();
@@ -69,7 +95,9 @@ SettleState settle_state(const Simulation& sim) {
         0.5 * s.mass[i] * v2 + 0.2 * s.mass[i] * s.radius[i] * s.radius[i] * s.w[i].squaredNorm();
     st.free_count += 1;
     st.vz_sum += s.v[i][2];
-    st.net_force_sum += s.f[i].norm();
+    // Static balance is of the contacts against gravity: a bed sinking through the viscous damping at its
+    // terminal speed has a small net force but carries no weight (measured: a heavy fill, issue 15).
+    st.net_force_sum += (s.f[i] + gamma * s.v[i]).norm();
     st.weight_sum += s.mass[i] * g;
   }
   return st;

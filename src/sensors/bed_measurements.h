@@ -24,13 +24,22 @@ struct OverlapBins {
 OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double bin, int bins, double x_lo,
                                    double x_hi);
 
+// The stress state of a bed in n horizontal bands between floor and top (equal heights), from the contacts of
+// the middle half [x_lo, x_hi]: sums of f_z l_z and f_x l_x per band (N m), and the weight of the grains
+// above each band's midpoint over the whole channel (N). Per rank: sum over ranks before use.
+struct StressBands {
+  std::vector<double> stress_zz, stress_xx, weight_above;
+};
+StressBands stress_bands(const Simulation& sim, double floor, double top, int n, double x_lo, double x_hi);
+
 struct SettleState {
-  double max_speed = 0;      // m/s, free owned grains
-  double kinetic_sum = 0;    // J, translational + rotational, free owned grains
-  double free_count = 0;     // number of free owned grains
-  double net_force_sum = 0;  // sum of |F_net| (contacts + gravity) of free grains (N)
-  double weight_sum = 0;     // sum of m |g| of free grains (N): static equilibrium has net << weight
-  double vz_sum = 0;         // sum of vertical velocities (m/s): a bed still compacting falls as a whole
+  double max_speed = 0;    // m/s, free owned grains
+  double kinetic_sum = 0;  // J, translational + rotational, free owned grains
+  double free_count = 0;   // number of free owned grains
+  double net_force_sum =
+      0;                  // sum of |F_net| (contacts + gravity, not the viscous damping) of free grains (N)
+  double weight_sum = 0;  // sum of m |g| of free grains (N): static equilibrium has net << weight
+  double vz_sum = 0;      // sum of vertical velocities (m/s): a bed still compacting falls as a whole
 };
 SettleState settle_state(const Simulation& sim);  // forces of the last step
 // Free owned grains moving faster than v.

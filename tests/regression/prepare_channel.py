@@ -149,7 +149,8 @@ elif MODE == "swap":
         sys.exit("FAIL: delta0(z) of the poured bed far from the paper's eq. 4")
     print("PASS")
 elif MODE == "signal":
-    # SIGTERM during the fill and SIGUSR1 during the settle: exit 75 with a stage checkpoint each time, and
+    # SIGTERM during the fill, SIGUSR1 while the landed bed comes to rest at the fill friction (fill_rest rows,
+    # still the fill stage) and SIGTERM during the settle: exit 75 with a stage checkpoint each time, and
     # `--resume` ends with the bed an uninterrupted preparation makes, bit for bit.
     import signal
     import time
@@ -160,12 +161,42 @@ elif MODE == "signal":
     run(["prepare", "straight.toml", "-q"])
     ref = json.load(open("straight/summary.json"))
     stops = 0
-    for sig, stage in ((signal.SIGTERM, "fill"), (signal.SIGUSR1, "settle")):
+    for sig, row, stage in ((signal.SIGTERM, "fill", "fill"), (signal.SIGUSR1, "fill_rest", "fill"),
+                            (signal.SIGTERM, "settle", "settle")):
         args = [SID, "prepare", "stopped.toml", "-q"] + (["--resume"] if stops else [])
         p = subprocess.Popen(args, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         t0 = time.time()
         log = "stopped/prepare_log.csv"
         # Wait until the wanted stage shows in the (flushed) log.
+        while time.time() - t0 < 120 and p.poll() is None:
+            rows = [r for r in open(log).read().split("\n")[1:] if r] if os.path.exists(log) else []
+            if rows and rows[-1].startswith(row + ","):
+                break
+            time.sleep(0.05)
+        os.kill(p.pid, sig)
+        out, err = p.communicate(timeout=120)
+        if p.returncode != 75 or "preparation checkpoint (" + stage not in err:
+            sys.exit(f"FAIL: {signal.Signals(sig).name} at a {row} row -> rc {p.returncode}\n{out}\n{err}")
+        print(f"ok: {signal.Signals(sig).name} at a {row} row -> exit 75:", err.strip().splitlines()[-1][:100])
+        stops += 1
+    run(["prepare", "stopped.toml", "-q", "--resume"])
+    if os.path.exists("stopped/prepare_checkpoint.h5"):
+        sys.exit("FAIL: the stage checkpoint was not removed after the preparation finished")
+    if open("straight/bed.dump").read() != open("stopped/bed.dump").read():
+        sys.exit("FAIL: the resumed preparation ended in another bed")
+    print(f"ok: resumed three times, bed identical to the uninterrupted one ({ref['grains']} grains, phi0 {ref['phi0']:.4f})")
+    # A resettle stopped by SIGUSR1 in its relax stage (at rest at the fill friction) and by SIGTERM in its
+    # settle resumes bit for bit too.
+    swap = (f'[[species]]\nname = "stiff"\nyoungs_modulus = 5e7\n[prepare]\nfrom = "{os.path.abspath("straight")}'
+            '/bed.h5"\nsettle_unbalanced = 0.002\n[run]\nprogress_seconds = 30\n')
+    for name in ("swap_straight", "swap_stopped"):
+        shutil.rmtree(name, ignore_errors=True)
+        open(f"{name}.toml", "w").write(swap)
+    run(["prepare", "swap_straight.toml", "-q"])
+    for k, (sig, stage) in enumerate(((signal.SIGUSR1, "relax"), (signal.SIGTERM, "settle"))):
+        args = [SID, "prepare", "swap_stopped.toml", "-q"] + (["--resume"] if k else [])
+        p = subprocess.Popen(args, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        t0, log = time.time(), "swap_stopped/prepare_log.csv"
         while time.time() - t0 < 120 and p.poll() is None:
             rows = [r for r in open(log).read().split("\n")[1:] if r] if os.path.exists(log) else []
             if rows and rows[-1].startswith(stage + ","):
@@ -174,37 +205,11 @@ elif MODE == "signal":
         os.kill(p.pid, sig)
         out, err = p.communicate(timeout=120)
         if p.returncode != 75 or "preparation checkpoint (" + stage not in err:
-            sys.exit(f"FAIL: {signal.Signals(sig).name} in the {stage} stage -> rc {p.returncode}\n{out}\n{err}")
-        print(f"ok: {signal.Signals(sig).name} in the {stage} stage -> exit 75:", err.strip().splitlines()[-1][:100])
-        stops += 1
-    run(["prepare", "stopped.toml", "-q", "--resume"])
-    if os.path.exists("stopped/prepare_checkpoint.h5"):
-        sys.exit("FAIL: the stage checkpoint was not removed after the preparation finished")
-    if open("straight/bed.dump").read() != open("stopped/bed.dump").read():
-        sys.exit("FAIL: the resumed preparation ended in another bed")
-    print(f"ok: resumed twice, bed identical to the uninterrupted one ({ref['grains']} grains, phi0 {ref['phi0']:.4f})")
-    # A resettle (frictionless walls while it settles) stopped by SIGUSR1 in its settle resumes bit for bit too.
-    swap = (f'[[species]]\nname = "stiff"\nyoungs_modulus = 5e7\n[prepare]\nfrom = "{os.path.abspath("straight")}'
-            '/bed.h5"\nsettle_unbalanced = 0.002\n[run]\nprogress_seconds = 30\n')
-    for name in ("swap_straight", "swap_stopped"):
-        shutil.rmtree(name, ignore_errors=True)
-        open(f"{name}.toml", "w").write(swap)
-    run(["prepare", "swap_straight.toml", "-q"])
-    p = subprocess.Popen([SID, "prepare", "swap_stopped.toml", "-q"], env=ENV, stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True)
-    t0, log = time.time(), "swap_stopped/prepare_log.csv"
-    while time.time() - t0 < 120 and p.poll() is None:
-        if os.path.exists(log) and len([r for r in open(log).read().split("\n")[1:] if r]) >= 1:
-            break
-        time.sleep(0.05)
-    os.kill(p.pid, signal.SIGUSR1)
-    out, err = p.communicate(timeout=120)
-    if p.returncode != 75:
-        sys.exit(f"FAIL: SIGUSR1 in the resettle -> rc {p.returncode}\n{out}\n{err}")
+            sys.exit(f"FAIL: {signal.Signals(sig).name} in the resettle's {stage} -> rc {p.returncode}\n{out}\n{err}")
     run(["prepare", "swap_stopped.toml", "-q", "--resume"])
     if open("swap_straight/bed.dump").read() != open("swap_stopped/bed.dump").read():
         sys.exit("FAIL: the resumed resettle ended in another bed")
-    print("ok: a resettle stopped in its settle resumed to the uninterrupted bed")
+    print("ok: a resettle stopped in its relax and its settle resumed to the uninterrupted bed")
     print("PASS")
 else:
     sys.exit("unknown mode " + MODE)
