@@ -9,7 +9,7 @@ deviation and the pour-to-pour scatter are printed. The lateral stress ratio sig
 delta_0 / eq. 4 show the locked-in stress. Also checked: the resettled bed carries its overburden from 6 R down
 (static balance against the weight alone).
 
-usage: resettle_swaps.py SID WORKDIR [ranks]"""
+usage: resettle_swaps.py SID WORKDIR [ranks] [LENGTH,WIDTH,HEIGHT in R (default 72,12,48)]"""
 import json
 import os
 import sys
@@ -22,7 +22,7 @@ from sidtest import Checks, sid_runner  # noqa: E402
 sid = sid_runner(sys.argv[1])
 WORK = sys.argv[2]
 RANKS = int(sys.argv[3]) if len(sys.argv) > 3 else 1
-SIZE = "[72, 12, 48]"
+SIZE = "[" + (sys.argv[4] if len(sys.argv) > 4 else "72, 12, 48") + "]"
 os.makedirs(WORK, exist_ok=True)
 os.chdir(WORK)
 check = Checks()
