@@ -67,8 +67,12 @@ bool FillStage::done(Simulation& sim) {
   }
   if (landed_ && gs.unbalanced < plan_.fill_unbalanced_tol) return true;
   if (steps_ >= plan_.max_steps)
-    throw CollectiveError(
-        "the fill did not land within [prepare] max_steps = " + std::to_string(plan_.max_steps) + " steps");
+    throw CollectiveError(landed_ ? "the landed fill did not come to rest within [prepare] max_steps = " +
+                                        std::to_string(plan_.max_steps) + " steps (unbalanced force " +
+                                        std::to_string(gs.unbalanced) + ", fill_unbalanced " +
+                                        std::to_string(plan_.fill_unbalanced_tol) + ")"
+                                  : "the fill did not land within [prepare] max_steps = " +
+                                        std::to_string(plan_.max_steps) + " steps");
   return false;
 }
 

@@ -37,10 +37,14 @@ small = '[prepare]\npreset = "medium"\nsize_in_radii = [24, 8, 16]\n'
 # The fill cannot land within a few hundred steps.
 p = sid("prepare", write("fill.toml", small + "max_steps = 200\n"), "-q", ranks=2, check_rc=False)
 once("fill beyond max_steps on 2 ranks", p, 1, "the fill did not land within [prepare] max_steps")
-# A bed to resettle, then a resettle that cannot settle in one interval.
+# A bed to resettle, then a resettle that cannot come to rest in 100 steps (its relax stage), and one that
+# relaxes (any balance will do) but cannot settle (a balance no bed reaches).
 sid("prepare", write("bed.toml", small), "-q", ranks=2)
-p = sid("prepare", write("settle.toml", '[[species]]\nname = "stiff"\nyoungs_modulus = 5e7\n'
-                         '[prepare]\nfrom = "bed/bed.h5"\nmax_steps = 100\n'), "-q", ranks=2, check_rc=False)
+stiff = '[[species]]\nname = "stiff"\nyoungs_modulus = 5e7\n[prepare]\nfrom = "bed/bed.h5"\n'
+p = sid("prepare", write("relax.toml", stiff + "max_steps = 100\n"), "-q", ranks=2, check_rc=False)
+once("relax beyond max_steps on 2 ranks", p, 1, "the swapped bed did not come to rest at its fill friction")
+p = sid("prepare", write("settle.toml", stiff + "max_steps = 4000\nfill_unbalanced = 10\nsettle_unbalanced = 1e-12\n"),
+        "-q", ranks=2, check_rc=False)
 once("settle beyond max_steps on 2 ranks", p, 1, "the bed did not settle within [prepare] max_steps")
 # Bad input: every rank parses the same config and fails alike.
 p = sid("run", write("bad.toml", '[run]\ninitial = "bed/bed.h5"\nsteps = 10\nno_such_key = 1\n'), "-q",
