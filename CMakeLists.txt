@@ -34,6 +34,7 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 add_library(sid_engine STATIC
   src/core/material_table.cpp
   src/core/particle_store.cpp
+  src/core/wall_history_table.cpp
   src/neighbor/neighbor_list.cpp
   src/neighbor/periodic_images.cpp
   src/physics/force_compute.cpp

@@ -17,7 +17,9 @@ namespace {
 
 // 2: pair keys are ids alone (1 also stored a periodic image code, which is ignored), mover touch flags.
 // 3: the metadata attributes again as a checksummed dataset (`metadata`), compared on read.
-constexpr int kFormatVersion = 3;
+// 4: wall histories as rows of the grains touching a wall (`wall_contacts`), not particles/wall_history (one
+//    entry per wall for every grain, 144 B per grain in the channel, nearly all zero).
+constexpr int kFormatVersion = 4;
 constexpr int kOldestReadable = 1;
 constexpr const char* kFormat = "sid-checkpoint";
 
@@ -193,7 +195,8 @@ struct Silence {  // HDF5 prints its error stack by default; our messages say wh
 // floats for exactness. Stored again as a Fletcher32 dataset: an attribute edited by hand, or flipped on
 // disk, no longer matches it.
 struct MetaScalars {
-  std::uint64_t particles = 0, pairs = 0, movers = 0, extra_bytes = 0;
+  int version = kFormatVersion;  // format 4 added the wall contact count
+  std::uint64_t particles = 0, pairs = 0, movers = 0, extra_bytes = 0, wall_contacts = 0;
   int walls = 0;
   Vec3 box_lo, box_hi;
   std::uint64_t step = 0;
@@ -213,7 +216,8 @@ std::string metadata_record(const MetaScalars& m) {
       u(m.particles), u(m.pairs), u(m.movers), u(m.extra_bytes), m.walls, m.box_lo.x(), m.box_lo.y(),
       m.box_lo.z(), m.box_hi.x(), m.box_hi.y(), m.box_hi.z(), u(m.step), m.time, u(m.rebuilds), u(m.lost),
       u(m.movers_removed), u(m.stale_springs));
-  return std::string(buf) + "rng_state " + m.rng + "\nconfig\n" + m.config;
+  const std::string walls = m.version >= 4 ? "wall_contacts " + std::to_string(m.wall_contacts) + "\n" : "";
+  return std::string(buf) + walls + "rng_state " + m.rng + "\nconfig\n" + m.config;
 }
 
 // One column at a time, each freed before the next: a settled bed holds about 2 pair records per grain,
@@ -251,6 +255,70 @@ std::uint64_t write_pair_records(hid_t f, const char* name, const PairSource& ea
   return np;
 }
 
+// The wall histories that are not zero, one row each: the particle's row in particles/, the wall, xi and Mh.
+// Returns the total over the ranks.
+std::uint64_t write_wall_contacts(hid_t f, const WallHistoryTable& table, std::size_t n_owned,
+                                  hsize_t first_row, MPI_Comm comm) {
+  const auto each = [&](auto&& visit) {
+    table.for_each_held([&](std::size_t i, int k, const ContactHistory& h) {
+      if (i < n_owned) visit(i, k, h);
+    });
+  };
+  hsize_t nw = 0;
+  each([&](std::size_t, int, const ContactHistory&) { ++nw; });
+  hsize_t off = 0, total = 0;
+  layout(comm, nw, off, total);
+  H g(H5Gcreate2(f, "wall_contacts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  {
+    std::vector<std::int64_t> row;
+    row.reserve(nw);
+    each([&](std::size_t i, int, const ContactHistory&) {
+      row.push_back(static_cast<std::int64_t>(first_row + i));
+    });
+    write_block(g, "particle", H5T_NATIVE_INT64, row.data(), nw, 1, off, total);
+  }
+  {
+    std::vector<std::uint8_t> wall;
+    wall.reserve(nw);
+    each([&](std::size_t, int k, const ContactHistory&) { wall.push_back(static_cast<std::uint8_t>(k)); });
+    write_block(g, "wall", H5T_NATIVE_UINT8, wall.data(), nw, 1, off, total);
+  }
+  std::vector<double> h;
+  h.reserve(6 * nw);
+  each([&](std::size_t, int, const ContactHistory& c) {
+    h.insert(h.end(), c.xi.data(), c.xi.data() + 3);
+    h.insert(h.end(), c.Mh.data(), c.Mh.data() + 3);
+  });
+  write_block(g, "history", H5T_NATIVE_DOUBLE, h.data(), nw, 6, off, total);
+  attr(f, "wall_contacts", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
+  return total;
+}
+
+// Formats 4 on: the rows write_wall_contacts made, into the table of the n particles read.
+void read_wall_contacts(hid_t f, WallHistoryTable& table, std::uint64_t n, const std::string& path) {
+  const auto nw = read_attr<std::uint64_t>(f, "wall_contacts", H5T_NATIVE_UINT64, path);
+  H g(H5Gopen2(f, "wall_contacts", H5P_DEFAULT), H5Gclose);
+  if (g < 0) throw CheckpointError(path + ": group wall_contacts is missing");
+  const auto row = read_all<std::int64_t>(g, "particle", H5T_NATIVE_INT64, nw, 1, path);
+  const auto wall = read_all<std::uint8_t>(g, "wall", H5T_NATIVE_UINT8, nw, 1, path);
+  const auto h = unflat_h(read_all<double>(g, "history", H5T_NATIVE_DOUBLE, nw, 6, path));
+  for (std::size_t k = 0; k < nw; ++k) {
+    if (row[k] < 0 || static_cast<std::uint64_t>(row[k]) >= n || wall[k] >= table.n_walls())
+      throw CheckpointError(path + ": wall_contacts row " + std::to_string(k) + " names no particle or wall");
+    table.set(static_cast<std::size_t>(row[k]), wall[k], h[k]);
+  }
+}
+
+// Formats 1 to 3: one entry per wall for every particle (one zero entry each without walls).
+void read_dense_wall_history(hid_t particles, WallHistoryTable& table, std::uint64_t n,
+                             const std::string& path) {
+  const int nw = table.n_walls();
+  const auto h = unflat_h(read_all<double>(particles, "wall_history", H5T_NATIVE_DOUBLE, n,
+                                           6 * static_cast<hsize_t>(std::max(nw, 1)), path));
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < nw; ++k) table.set(i, k, h[i * nw + k]);
+}
+
 PairSource records_of(const std::vector<PairRecord>& recs) {
   return [&recs](const PairVisitor& visit) {
     for (const PairRecord& p : recs) visit(p);
@@ -277,17 +345,10 @@ void write_checkpoint(const std::string& path, const CheckpointSource& src, cons
       H g(H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
       for_each_field_with<kCheckpoint>(particles, [&](const auto& field, const auto& v) {
         using F = std::remove_cvref_t<decltype(field)>;
-        const hsize_t per = field.per_particle(particles.n_walls);
-        if (per > 0) {
-          write_block(g, field.name, h5_type<typename F::scalar_type>(), v.data(), n, F::scalars * per, off,
-                      total);
-        } else {  // a per-wall field without walls: one zero entry per particle keeps the layout fixed
-          const std::vector<typename F::scalar_type> zero(F::scalars * n, 0);
-          write_block(g, field.name, h5_type<typename F::scalar_type>(), zero.data(), n, F::scalars, off,
-                      total);
-        }
+        write_block(g, field.name, h5_type<typename F::scalar_type>(), v.data(), n, F::scalars, off, total);
       });
     }
+    const std::uint64_t n_wall_contacts = write_wall_contacts(f, particles.wall_history, n, off, comm);
     const std::uint64_t n_pairs = write_pair_records(f, "pairs", src.pairs, comm);
     write_pair_records(f, "mover_contacts", records_of(st.movers), comm);
     layout(comm, n, off, total);
@@ -303,7 +364,7 @@ void write_checkpoint(const std::string& path, const CheckpointSource& src, cons
     MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_UINT64_T, MPI_SUM, comm);
     m.lost = sums[0], m.movers_removed = sums[1], m.stale_springs = sums[2], m.pairs = sums[3],
     m.movers = sums[4];
-    m.config = meta.config_text, m.rng = meta.rng_state;
+    m.config = meta.config_text, m.rng = meta.rng_state, m.wall_contacts = n_wall_contacts;
     attr(f, "particles", H5T_NATIVE_UINT64, m.particles);
     attr(f, "walls", H5T_NATIVE_INT, m.walls);
     vec_attr(f, "box_lo", m.box_lo);
@@ -395,13 +456,16 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
     if (g < 0) throw CheckpointError(path + ": group particles is missing");
     for_each_field_with<kCheckpoint>(st, [&](const auto& field, auto& v) {
       using F = std::remove_cvref_t<decltype(field)>;
-      const hsize_t per = field.per_particle(st.n_walls);
       const auto flat = read_all<typename F::scalar_type>(g, field.name, h5_type<typename F::scalar_type>(),
-                                                          n, F::scalars * std::max<hsize_t>(per, 1), path);
-      v.resize(n * per);  // a per-wall field without walls: the zero block is read and dropped
-      if (per > 0 && n > 0)
-        std::memcpy(static_cast<void*>(v.data()), flat.data(), flat.size() * sizeof(flat[0]));
+                                                          n, F::scalars, path);
+      v.resize(n);
+      if (n > 0) std::memcpy(static_cast<void*>(v.data()), flat.data(), flat.size() * sizeof(flat[0]));
     });
+    st.wall_history.reset(st.n_walls, n);
+    if (version >= 4)
+      read_wall_contacts(f, st.wall_history, n, path);
+    else
+      read_dense_wall_history(g, st.wall_history, n, path);
     {
       const auto np = read_attr<std::uint64_t>(f, "pairs", H5T_NATIVE_UINT64, path);
       H p(H5Gopen2(f, "pairs", H5P_DEFAULT), H5Gclose);
@@ -432,6 +496,9 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
       const auto nb = read_attr<std::uint64_t>(f, "metadata_bytes", H5T_NATIVE_UINT64, path);
       const auto bytes = read_all<char>(f, "metadata", H5T_NATIVE_CHAR, nb, 1, path);
       MetaScalars m;
+      m.version = version;
+      if (version >= 4)
+        m.wall_contacts = read_attr<std::uint64_t>(f, "wall_contacts", H5T_NATIVE_UINT64, path);
       m.particles = n, m.walls = st.n_walls, m.box_lo = st.box_lo, m.box_hi = st.box_hi, m.step = st.step;
       m.time = st.time, m.rebuilds = st.rebuilds, m.lost = st.lost, m.movers_removed = st.movers_removed;
       m.stale_springs = st.stale_springs, m.config = config, m.rng = rng;

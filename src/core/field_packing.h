@@ -11,19 +11,16 @@
 
 namespace sid {
 
-// Bytes one particle occupies in a message of the fields with travel bit Bit.
+// Bytes one particle occupies in a message of the fields with travel bit Bit (a migrant also carries its
+// n_walls wall histories, zeros where it holds none).
 template <unsigned Bit>
 constexpr std::size_t packed_bytes_per_particle(int n_walls = 0) {
   std::size_t bytes = 0;
   for_each_field([&](const auto& field) {
     using F = std::remove_cvref_t<decltype(field)>;
-    if constexpr (F::travels(Bit)) {
-      if constexpr (F::extent == Extent::kOwnedPerWall)
-        bytes += sizeof(typename F::value_type) * static_cast<std::size_t>(n_walls);
-      else
-        bytes += sizeof(typename F::value_type);
-    }
+    if constexpr (F::travels(Bit)) bytes += sizeof(typename F::value_type);
   });
+  if constexpr (Bit == kMigrate) bytes += sizeof(ContactHistory) * static_cast<std::size_t>(n_walls);
   return bytes;
 }
 
@@ -34,19 +31,16 @@ inline constexpr std::size_t kForwardBytesPerGhost = packed_bytes_per_particle<k
 // the end of what it wrote.
 template <unsigned Bit, class Fields, class Index>
 std::byte* pack_fields(const Fields& s, const Index* idx, std::size_t n, std::byte* out) {
-  for_each_field_with<Bit>(s, [&](const auto& field, const auto& v) {
-    using T = typename std::remove_cvref_t<decltype(field)>::value_type;
-    const std::size_t per = field.per_particle(s.n_walls);
+  for_each_field_with<Bit>(s, [&](const auto&, const auto& v) {
+    using T = typename std::remove_cvref_t<decltype(v)>::value_type;
     const T* src = v.data();
-    if (per == 1) {  // a compile-time constant except for per-wall fields
-      for (std::size_t k = 0; k < n; ++k) std::memcpy(out + k * sizeof(T), src + idx[k], sizeof(T));
-      out += n * sizeof(T);
-    } else {
-      const std::size_t bytes = per * sizeof(T);
-      for (std::size_t k = 0; k < n; ++k) std::memcpy(out + k * bytes, src + idx[k] * per, bytes);
-      out += n * bytes;
-    }
+    for (std::size_t k = 0; k < n; ++k) std::memcpy(out + k * sizeof(T), src + idx[k], sizeof(T));
+    out += n * sizeof(T);
   });
+  if constexpr (Bit == kMigrate)
+    for (int q = 0; q < s.n_walls; ++q, out += n * sizeof(ContactHistory))
+      for (std::size_t k = 0; k < n; ++k)
+        std::memcpy(out + k * sizeof(ContactHistory), &s.wall_history.get(idx[k], q), sizeof(ContactHistory));
   return out;
 }
 
@@ -54,12 +48,18 @@ std::byte* pack_fields(const Fields& s, const Index* idx, std::size_t n, std::by
 // returns the end of what it read.
 template <unsigned Bit, class Fields>
 const std::byte* unpack_fields(Fields& s, const std::byte* in, std::size_t first, std::size_t n) {
-  for_each_field_with<Bit>(s, [&](const auto& field, auto& v) {
-    using T = typename std::remove_cvref_t<decltype(field)>::value_type;
-    const std::size_t bytes = n * field.per_particle(s.n_walls) * sizeof(T);
-    if (bytes) std::memcpy(static_cast<void*>(v.data() + first * field.per_particle(s.n_walls)), in, bytes);
-    in += bytes;
+  for_each_field_with<Bit>(s, [&](const auto&, auto& v) {
+    using T = typename std::remove_cvref_t<decltype(v)>::value_type;
+    if (n) std::memcpy(static_cast<void*>(v.data() + first), in, n * sizeof(T));
+    in += n * sizeof(T);
   });
+  if constexpr (Bit == kMigrate)
+    for (int q = 0; q < s.n_walls; ++q, in += n * sizeof(ContactHistory))
+      for (std::size_t k = 0; k < n; ++k) {
+        ContactHistory h;
+        std::memcpy(static_cast<void*>(&h), in + k * sizeof(ContactHistory), sizeof h);
+        s.wall_history.set(first + k, q, h);
+      }
   return in;
 }
 

@@ -2,6 +2,9 @@
 // The one declaration of the per-particle fields and of when each travels. ParticleStore's bookkeeping,
 // the exchange's messages (core/field_packing.h), capture / restore and the checkpoint's datasets all walk
 // kParticleFields, so a new per-particle field is a member of ParticleFields plus one line in that list.
+// One exception: the wall-contact histories are sparse (core/wall_history_table.h), held beside the list;
+// they travel with kMigrate (pack_fields sends n_walls entries per migrant) and checkpoints store them as
+// rows.
 #include <cstddef>
 #include <cstdint>
 #include <tuple>
@@ -12,6 +15,7 @@
 #include "core/contact_history.h"
 #include "core/image_code.h"
 #include "core/vec3.h"
+#include "core/wall_history_table.h"
 
 namespace sid {
 
@@ -24,11 +28,10 @@ enum Travel : unsigned {
   kCheckpoint = 8,    // written to and read from checkpoints, dataset particles/<name>
 };
 
-// Which particles hold a field, and how many entries each has.
+// Which particles hold a field (one entry each).
 enum class Extent {
-  kAll,           // owned particles and ghosts, one entry each
-  kOwned,         // owned particles only (a ghost's would never be read), one entry each
-  kOwnedPerWall,  // owned particles only, one entry per wall: [i * n_walls + k]
+  kAll,    // owned particles and ghosts
+  kOwned,  // owned particles only (a ghost's would never be read)
 };
 
 // The per-particle vectors. ParticleStore adds the owned / ghost split; RestartState the contacts and
@@ -41,8 +44,8 @@ struct ParticleFields {
   std::vector<Vec3> x, v, w, f, t;
   // Position at the last neighbor build (skin criterion); every build sets it for every particle.
   std::vector<Vec3> x_at_build;
-  std::vector<ContactHistory> wall_history;  // [i * n_walls + k]
-  std::vector<std::uint8_t> wall_touch;      // bit k set while touching wall k (its history may be non-zero)
+  WallHistoryTable wall_history;         // owned particles only, held for those touching a wall
+  std::vector<std::uint8_t> wall_touch;  // bit k set while touching wall k (its history may be non-zero)
   // For a ghost: index of the particle it copies (serial periodic images), else -1.
   std::vector<std::int32_t> image_of;
   // Periodic image code per axis (-1, 0, +1): the particle sits at x + img * L. x itself is always the
@@ -99,13 +102,6 @@ struct Field {
   static constexpr bool travels(unsigned bit) { return (travel & bit) != 0; }
   // A ghost gets it once and is never refreshed: it cannot change between neighbor builds.
   static constexpr bool fixed_between_builds = travels(kGhostBuild) && !travels(kGhostForward);
-  // Entries per particle.
-  static std::size_t per_particle(int n_walls) {
-    if constexpr (extent == Extent::kOwnedPerWall)
-      return static_cast<std::size_t>(n_walls);
-    else
-      return 1;
-  }
   static value_type initial() {
     if constexpr (std::is_arithmetic_v<value_type>)
       return static_cast<value_type>(Initial);
@@ -139,7 +135,6 @@ inline constexpr std::tuple kParticleFields{
     Field<&ParticleFields::f, kCheckpoint>{"force"},
     Field<&ParticleFields::t, kCheckpoint>{"torque"},
     Field<&ParticleFields::x_at_build, kCheckpoint>{"position_at_build"},
-    Field<&ParticleFields::wall_history, kMigrate | kCheckpoint, Extent::kOwnedPerWall>{"wall_history"},
     Field<&ParticleFields::wall_touch, kMigrate | kCheckpoint, Extent::kOwned>{"wall_touch"},
     Field<&ParticleFields::image_of, kStaysHere, Extent::kAll, -1>{"image_of"},
     Field<&ParticleFields::img, kStaysHere>{"img"},
@@ -163,17 +158,10 @@ void for_each_field_with(Fields& s, F&& f) {
   });
 }
 
-// Copies the entries of particle `from_i` in `src` onto particle `to_i` in `dst` (per entries each).
-template <class V>
-void copy_entries(const V& src, std::size_t from_i, V& dst, std::size_t to_i, std::size_t per) {
-  for (std::size_t q = 0; q < per; ++q) dst[to_i * per + q] = src[from_i * per + q];
-}
 // Copies the fields with bit Bit of particle `from_i` of `from` onto particle `to_i` of `to`.
 template <unsigned Bit, class From, class To>
 void copy_particle(const From& from, std::size_t from_i, To& to, std::size_t to_i) {
-  for_each_field_with<Bit>(to, [&](const auto& field, auto& dst) {
-    copy_entries(field.of(from), from_i, dst, to_i, field.per_particle(to.n_walls));
-  });
+  for_each_field_with<Bit>(to, [&](const auto& field, auto& dst) { dst[to_i] = field.of(from)[from_i]; });
 }
 
 }  // namespace sid

@@ -13,16 +13,18 @@ constexpr bool owned_only() {
 }  // namespace
 
 void ParticleStore::set_wall_count(int n) {
+  if (n > 8) throw std::invalid_argument("at most 8 walls");
   n_walls = n;
   for_each_field(*this, [&](const auto& field, auto& v) {
     using F = std::remove_cvref_t<decltype(field)>;
-    if constexpr (owned_only<F>()) v.assign(n_owned_ * field.per_particle(n), field.initial());
+    if constexpr (owned_only<F>()) v.assign(n_owned_, field.initial());
   });
-  if (n > 8) throw std::invalid_argument("at most 8 walls");
+  wall_history.reset(n, n_owned_);
 }
 
 void ParticleStore::reserve(std::size_t n) {
-  for_each_field(*this, [&](const auto& field, auto& v) { v.reserve(n * field.per_particle(n_walls)); });
+  for_each_field(*this, [&](const auto&, auto& v) { v.reserve(n); });
+  wall_history.reserve(n);
 }
 
 std::size_t ParticleStore::append(std::size_t n, bool owned) {
@@ -30,9 +32,12 @@ std::size_t ParticleStore::append(std::size_t n, bool owned) {
   const std::size_t first = size();
   for_each_field(*this, [&](const auto& field, auto& v) {
     using F = std::remove_cvref_t<decltype(field)>;
-    if (owned || !owned_only<F>()) v.resize(v.size() + n * field.per_particle(n_walls), field.initial());
+    if (owned || !owned_only<F>()) v.resize(v.size() + n, field.initial());
   });
-  if (owned) n_owned_ += n;
+  if (owned) {
+    wall_history.append(n);
+    n_owned_ += n;
+  }
   return first;
 }
 
@@ -67,14 +72,13 @@ void ParticleStore::clear_ghosts() {
 }
 
 void ParticleStore::select_owned(const std::vector<std::size_t>& keep) {
-  for_each_field(*this, [&](const auto& field, auto& a) {
+  for_each_field(*this, [&](const auto&, auto& a) {
     using T = typename std::remove_cvref_t<decltype(a)>::value_type;
-    const std::size_t per = field.per_particle(n_walls);
-    std::vector<T> b(keep.size() * per);
-    for (std::size_t k = 0; k < keep.size(); ++k)
-      for (std::size_t q = 0; q < per; ++q) b[k * per + q] = a[keep[k] * per + q];
+    std::vector<T> b(keep.size());
+    for (std::size_t k = 0; k < keep.size(); ++k) b[k] = a[keep[k]];
     a.swap(b);
   });
+  wall_history.select(keep);
   n_owned_ = keep.size();
 }
 

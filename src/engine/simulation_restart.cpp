@@ -12,9 +12,9 @@ RestartState Simulation::capture() const {
   RestartState st = capture_contacts();
   const ParticleStore& s = store_;
   const std::size_t n = s.n_owned();
-  for_each_field_with<kCheckpoint>(s, [&](const auto& field, const auto& v) {
-    field.of(st).assign(v.begin(), v.begin() + n * field.per_particle(s.n_walls));
-  });
+  for_each_field_with<kCheckpoint>(
+      s, [&](const auto& field, const auto& v) { field.of(st).assign(v.begin(), v.begin() + n); });
+  st.wall_history = s.wall_history;  // owned particles only, as the fields above
   return st;
 }
 
@@ -93,9 +93,9 @@ void Simulation::restore(const RestartState& all) {
       continue;
     }
     for_each_field_with<kCheckpoint>(s, [&](const auto& field, auto& dst) {
-      if constexpr (!std::remove_cvref_t<decltype(field)>::fixed_between_builds)
-        copy_entries(field.of(all), g, dst, i, field.per_particle(s.n_walls));
+      if constexpr (!std::remove_cvref_t<decltype(field)>::fixed_between_builds) dst[i] = field.of(all)[g];
     });
+    s.wall_history.assign(i, all.wall_history, g);
   }
   // 4. Pair histories into the rebuilt list, mover contacts of the grains owned here.
   std::vector<const PairRecord*> sorted;

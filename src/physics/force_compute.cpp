@@ -251,15 +251,15 @@ void compute_wall_forces(ParticleStore& s, const std::vector<PlaneWall>& walls, 
       const double dist = (s.x[i] - wall.point).dot(wall.normal);
       if (dist >= s.radius[i]) {
         if (s.wall_touch[i] & bit) {  // LIGGGHTS' wall model forgets the contact once it separates
-          s.wall_history[i * nw + q].clear();
+          s.wall_history.clear(i, q);
           s.wall_touch[i] &= static_cast<std::uint8_t>(~bit);
         }
         continue;
       }
       s.wall_touch[i] |= bit;
       if (wall_contact_state(s.x[i], s.v[i], s.w[i], s.radius[i], s.mass[i], wall.point, wall.normal,
-                             Vec3::Zero(), mt.wall(s.species[i], wall.species), dt,
-                             s.wall_history[i * nw + q], out, update)) {
+                             Vec3::Zero(), mt.wall(s.species[i], wall.species), dt, s.wall_history.at(i, q),
+                             out, update)) {
         s.f[i] += out.force_i;
         s.t[i] += out.torque_i;
         ++st.contacts;

@@ -1,8 +1,10 @@
 // The one declaration of the per-particle fields (core/particle_fields.h): what each message carries, that
 // it round-trips through pack / unpack, that capture / restore keep every checkpointed field bit for bit,
-// and that the checkpoint's datasets keep the names and order files of formats 1 and 2 have.
+// and that the checkpoint's datasets keep the names and order files of format 4 have. Wall histories are
+// sparse (core/wall_history_table.h): they must move, migrate and checkpoint with their grain all the same.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -31,12 +33,21 @@ ParticleStore filled_store(std::size_t n, int walls) {
     s.t[i] = Vec3(21 * u, 22 * u, 23 * u);
     s.x_at_build[i] = Vec3(31 * u, 32 * u, 33 * u);
     s.wall_touch[i] = static_cast<std::uint8_t>(i + 1);
+    if (i % 3 == 1) continue;  // one grain in three touches no wall: it holds no block
     for (int k = 0; k < walls; ++k) {
-      s.wall_history[i * walls + k].xi = Vec3(u, k, 1);
-      s.wall_history[i * walls + k].Mh = Vec3(k, u, 2);
+      s.wall_history.at(i, k).xi = Vec3(u, k, 1);
+      s.wall_history.at(i, k).Mh = Vec3(k, u, 2);
     }
   }
   return s;
+}
+
+bool same_wall_history(const ParticleFields& a, std::size_t ia, const ParticleFields& b, std::size_t ib) {
+  for (int k = 0; k < a.n_walls; ++k)
+    if (std::memcmp(static_cast<const void*>(&a.wall_history.get(ia, k)),
+                    static_cast<const void*>(&b.wall_history.get(ib, k)), sizeof(ContactHistory)) != 0)
+      return false;
+  return true;
 }
 
 template <class V>
@@ -50,9 +61,11 @@ template <unsigned Bit>
 void expect_same_fields(const ParticleStore& from, std::size_t from_i, const ParticleStore& to,
                         std::size_t to_i) {
   for_each_field_with<Bit>(to, [&](const auto& field, const auto& v) {
-    EXPECT_TRUE(same_bytes(field.of(from), from_i, v, to_i, field.per_particle(to.n_walls)))
-        << field.name << " of particle " << from_i;
+    EXPECT_TRUE(same_bytes(field.of(from), from_i, v, to_i, 1)) << field.name << " of particle " << from_i;
   });
+  if constexpr (Bit == kMigrate) {
+    EXPECT_TRUE(same_wall_history(from, from_i, to, to_i)) << "wall_history of particle " << from_i;
+  }
 }
 
 // Particle i of s holds the initial value of every field without bit Bit that it has.
@@ -63,13 +76,15 @@ void expect_initial_otherwise(const ParticleStore& s, std::size_t i) {
     if constexpr (!F::travels(Bit)) {
       if (F::extent != Extent::kAll && i >= s.n_owned()) return;
       const auto init = F::initial();
-      for (std::size_t q = 0; q < field.per_particle(s.n_walls); ++q)
-        EXPECT_EQ(std::memcmp(static_cast<const void*>(&v[i * field.per_particle(s.n_walls) + q]),
-                              static_cast<const void*>(&init), sizeof(init)),
-                  0)
-            << field.name << " of particle " << i;
+      EXPECT_EQ(std::memcmp(static_cast<const void*>(&v[i]), static_cast<const void*>(&init), sizeof(init)),
+                0)
+          << field.name << " of particle " << i;
     }
   });
+  if (Bit == kMigrate || i >= s.n_owned()) return;
+  for (int k = 0; k < s.n_walls; ++k) {
+    EXPECT_TRUE(WallHistoryTable::is_zero(s.wall_history.get(i, k))) << "wall_history of particle " << i;
+  }
 }
 
 }  // namespace
@@ -93,11 +108,12 @@ TEST(ParticleFields, MessagesCarryWhatTodaysExchangeCarries) {
   using L = std::vector<std::string>;
   EXPECT_EQ(ghost, (L{"id", "species", "flags", "radius", "mass", "position", "velocity", "omega"}));
   EXPECT_EQ(forward, (L{"position", "velocity", "omega"}));
-  EXPECT_EQ(migrate, (L{"id", "species", "flags", "radius", "mass", "position", "velocity", "omega",
-                        "wall_history", "wall_touch"}));
-  // Dataset names and order of particles/ in checkpoint formats 1 and 2: never change them.
+  EXPECT_EQ(migrate,
+            (L{"id", "species", "flags", "radius", "mass", "position", "velocity", "omega", "wall_touch"}));
+  // Dataset names and order of particles/ in checkpoint format 4 (formats 1 to 3 also had wall_history
+  // before wall_touch, which io/checkpoint still reads): never change them.
   EXPECT_EQ(checkpoint, (L{"id", "species", "flags", "radius", "mass", "position", "velocity", "omega",
-                           "force", "torque", "position_at_build", "wall_history", "wall_touch"}));
+                           "force", "torque", "position_at_build", "wall_touch"}));
 }
 
 TEST(ParticleFields, PackUnpackRoundTrips) {
@@ -157,17 +173,44 @@ TEST(ParticleFields, StoreBookkeepingFollowsTheDeclaration) {
   s.permute_owned({5, 4, 3, 2, 1, 0});
   for (std::size_t k = 0; k < 6; ++k) {
     for_each_field(s, [&](const auto& field, const auto& v) {
-      EXPECT_TRUE(same_bytes(field.of(before), 5 - k, v, k, field.per_particle(walls))) << field.name;
+      EXPECT_TRUE(same_bytes(field.of(before), 5 - k, v, k, 1)) << field.name;
     });
+    EXPECT_TRUE(same_wall_history(before, 5 - k, s, k)) << "wall_history";
   }
   s.remove_owned({0, 2});
   ASSERT_EQ(s.n_owned(), 4u);
   const std::size_t kept[] = {4, 2, 1, 0};  // of `before`
-  for (std::size_t k = 0; k < 4; ++k)
+  for (std::size_t k = 0; k < 4; ++k) {
     for_each_field(s, [&](const auto& field, const auto& v) {
-      EXPECT_EQ(v.size(), 4 * field.per_particle(walls)) << field.name;
-      EXPECT_TRUE(same_bytes(field.of(before), kept[k], v, k, field.per_particle(walls))) << field.name;
+      EXPECT_EQ(v.size(), 4u) << field.name;
+      EXPECT_TRUE(same_bytes(field.of(before), kept[k], v, k, 1)) << field.name;
     });
+    EXPECT_TRUE(same_wall_history(before, kept[k], s, k)) << "wall_history";
+  }
+  EXPECT_EQ(s.wall_history.size(), 4u);
+  EXPECT_EQ(s.wall_history.blocks(), 2u) << "grains without wall contacts (before's 1 and 4) hold no block";
+}
+
+TEST(WallHistoryTable, HoldsOnlyGrainsWithAHistory) {
+  WallHistoryTable t;
+  t.reset(3, 5);
+  EXPECT_EQ(t.blocks(), 0u);
+  EXPECT_TRUE(WallHistoryTable::is_zero(t.get(2, 1)));
+  t.at(1, 2).xi = Vec3(1, 2, 3);
+  t.at(3, 0).Mh = Vec3(-0.0, 0, 0);  // a sign is a bit: kept
+  t.at(4, 1).xi = Vec3(5, 0, 0);
+  t.clear(4, 1);                  // separated: the block goes at the next select
+  t.set(0, 0, ContactHistory{});  // a zero history makes no block
+  EXPECT_EQ(t.blocks(), 3u);
+  t.select({4, 3, 1, 0});
+  EXPECT_EQ(t.size(), 4u);
+  EXPECT_EQ(t.blocks(), 2u);
+  EXPECT_EQ(t.get(2, 2).xi, Vec3(1, 2, 3));
+  EXPECT_TRUE(std::signbit(t.get(1, 0).Mh[0]));
+  EXPECT_TRUE(WallHistoryTable::is_zero(t.get(0, 1)) && WallHistoryTable::is_zero(t.get(3, 0)));
+  std::vector<std::pair<std::size_t, int>> held;
+  t.for_each_held([&](std::size_t i, int k, const ContactHistory&) { held.emplace_back(i, k); });
+  EXPECT_EQ(held, (std::vector<std::pair<std::size_t, int>>{{1, 0}, {2, 2}}));
 }
 
 namespace {
@@ -205,16 +248,26 @@ void expect_same_checkpoint_fields(const RestartState& a, const RestartState& b)
                                          static_cast<const void*>(w.data()), v.size() * sizeof(v[0])) == 0)
         << field.name;
   });
+  ASSERT_EQ(a.wall_history.size(), b.wall_history.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_TRUE(same_wall_history(a, i, b, i)) << "wall_history " << i;
 }
 
 }  // namespace
 
 TEST(ParticleFields, CaptureRestoreKeepsEveryCheckpointedField) {
   Simulation a = make_bed();
-  for (int k = 0; k < 400; ++k) a.step();
+  // On, past 400 steps, to a step where grains touch walls (a wall history in the capture).
+  const auto touching = [&] {
+    const auto& t = a.store().wall_touch;
+    return std::count_if(t.begin(), t.end(), [](std::uint8_t b) { return b != 0; });
+  };
+  for (int k = 0; k < 400 || (touching() < 3 && k < 20000); ++k) a.step();
   const RestartState st = a.capture();
   ASSERT_GT(st.size(), 0u);
-  EXPECT_EQ(st.wall_history.size(), st.size() * 3);
+  EXPECT_EQ(st.wall_history.size(), st.size());
+  EXPECT_GT(st.wall_history.blocks(), 0u) << "the bed touches its walls";
+  EXPECT_LT(st.wall_history.blocks(), st.size()) << "not every grain touches a wall";
   EXPECT_TRUE(st.image_of.empty() && st.img.empty()) << "fields that never leave a rank are not captured";
   Simulation fresh(a.settings(), MaterialTable({test::base_species()}, InteractionParams{}));
   fresh.restore(st);
