@@ -147,6 +147,7 @@ add_library(sid_parallel STATIC
   io/parallel_output.cpp
   io/h5md_snapshot.cpp
   io/checkpoint.cpp
+  io/checkpoint_rows.cpp
   io/sensors_file.cpp
   io/sensors_xdmf.cpp
 )

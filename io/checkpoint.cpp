@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <type_traits>
 
 #include "core/particle_fields.h"
+#include "io/checkpoint_rows.h"
 
 namespace sid {
 
@@ -74,32 +76,6 @@ void string_attr(hid_t obj, const char* name, const std::string& value) {
   need(H5Awrite(a, t, value.empty() ? "" : value.data()), name);
 }
 
-// Collective write of this rank's `rows` x `width` block at row `offset` of a {total, width} dataset.
-void write_block(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows, hsize_t width,
-                 hsize_t offset, hsize_t total) {
-  const hsize_t dims[2] = {total, width};
-  H fs(H5Screate_simple(2, dims, nullptr), H5Sclose);
-  H dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  if (total > 0) {
-    const hsize_t chunk[2] = {std::min<hsize_t>(total, std::max<hsize_t>(1, 65536 / width)), width};
-    need(H5Pset_chunk(dcpl, 2, chunk), name);
-    need(H5Pset_fletcher32(dcpl), name);  // per-chunk checksum: a flipped bit is an error on read
-  }
-  H d(need_id(H5Dcreate2(group, name, type, fs, H5P_DEFAULT, dcpl, H5P_DEFAULT), name), H5Dclose);
-  const hsize_t start[2] = {offset, 0}, count[2] = {rows, width};
-  if (rows > 0)
-    need(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr), name);
-  else
-    H5Sselect_none(fs);
-  H ms(H5Screate_simple(2, count, nullptr), H5Sclose);
-  if (rows == 0) H5Sselect_none(ms);
-  if (total == 0) return;  // same on every rank: nothing to write
-  H x(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
-  H5Pset_dxpl_mpio(x, H5FD_MPIO_COLLECTIVE);  // filtered datasets need collective writes
-  const double dummy = 0;                     // HDF5 refuses a null buffer even for an empty selection
-  need(H5Dwrite(d, type, ms, fs, x, rows > 0 ? data : &dummy), std::string("writing ") + name);
-}
-
 template <class T>
 std::vector<T> read_all(hid_t group, const char* name, hid_t type, hsize_t rows, hsize_t width,
                         const std::string& path) {
@@ -159,6 +135,10 @@ hid_t h5_type() {
     return H5T_NATIVE_INT8;
   else
     static_assert(sizeof(T) == 0, "no HDF5 type for this field scalar");
+}
+// A history as its 6 scalars in file order: xi, then Mh.
+std::array<double, 6> flat(const ContactHistory& h) {
+  return {h.xi[0], h.xi[1], h.xi[2], h.Mh[0], h.Mh[1], h.Mh[2]};
 }
 std::vector<ContactHistory> unflat_h(const std::vector<double>& o) {
   std::vector<ContactHistory> v(o.size() / 6);
@@ -220,8 +200,8 @@ std::string metadata_record(const MetaScalars& m) {
   return std::string(buf) + walls + "rng_state " + m.rng + "\nconfig\n" + m.config;
 }
 
-// One column at a time, each freed before the next: a settled bed holds about 2 pair records per grain,
-// and all columns at once doubled the writer's memory.
+// One column at a time, streamed in pieces (io/checkpoint_rows.h) from one pass over the source each: a
+// settled bed holds about 2 pair records per grain, and a whole column of histories was 48 B per pair.
 // Returns this rank's record count.
 std::uint64_t write_pair_records(hid_t f, const char* name, const PairSource& each, MPI_Comm comm) {
   hsize_t np = 0;
@@ -229,28 +209,19 @@ std::uint64_t write_pair_records(hid_t f, const char* name, const PairSource& ea
   hsize_t off = 0, total = 0;
   layout(comm, np, off, total);
   H g(H5Gcreate2(f, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-  {
-    std::vector<std::int64_t> id;
-    id.reserve(np);
-    each([&](const PairRecord& p) { id.push_back(p.key.lo); });
-    write_block(g, "lo", H5T_NATIVE_INT64, id.data(), np, 1, off, total);
-    id.clear();
-    each([&](const PairRecord& p) { id.push_back(p.key.hi); });
-    write_block(g, "hi", H5T_NATIVE_INT64, id.data(), np, 1, off, total);
-  }
-  {
-    std::vector<std::uint8_t> touched;
-    touched.reserve(np);
-    each([&](const PairRecord& p) { touched.push_back(p.touched ? 1 : 0); });
-    write_block(g, "touched", H5T_NATIVE_UINT8, touched.data(), np, 1, off, total);
-  }
-  std::vector<double> h;
-  h.reserve(6 * np);
-  each([&](const PairRecord& p) {
-    h.insert(h.end(), p.h.xi.data(), p.h.xi.data() + 3);
-    h.insert(h.end(), p.h.Mh.data(), p.h.Mh.data() + 3);
-  });
-  write_block(g, "history", H5T_NATIVE_DOUBLE, h.data(), np, 6, off, total);
+  const auto column = [&](const char* dataset, hid_t type, hsize_t width, auto&& row_of) {
+    RowWriter w(g, dataset, type, width, np, off, total);
+    each([&](const PairRecord& p) {
+      const auto row = row_of(p);
+      w.append(&row);
+    });
+    w.finish();
+  };
+  column("lo", H5T_NATIVE_INT64, 1, [](const PairRecord& p) { return p.key.lo; });
+  column("hi", H5T_NATIVE_INT64, 1, [](const PairRecord& p) { return p.key.hi; });
+  column("touched", H5T_NATIVE_UINT8, 1,
+         [](const PairRecord& p) { return static_cast<std::uint8_t>(p.touched ? 1 : 0); });
+  column("history", H5T_NATIVE_DOUBLE, 6, [](const PairRecord& p) { return flat(p.h); });
   attr(f, name, H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
   return np;
 }
@@ -269,27 +240,19 @@ std::uint64_t write_wall_contacts(hid_t f, const WallHistoryTable& table, std::s
   hsize_t off = 0, total = 0;
   layout(comm, nw, off, total);
   H g(H5Gcreate2(f, "wall_contacts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-  {
-    std::vector<std::int64_t> row;
-    row.reserve(nw);
-    each([&](std::size_t i, int, const ContactHistory&) {
-      row.push_back(static_cast<std::int64_t>(first_row + i));
+  const auto column = [&](const char* dataset, hid_t type, hsize_t width, auto&& row_of) {
+    RowWriter w(g, dataset, type, width, nw, off, total);
+    each([&](std::size_t i, int k, const ContactHistory& h) {
+      const auto row = row_of(i, k, h);
+      w.append(&row);
     });
-    write_block(g, "particle", H5T_NATIVE_INT64, row.data(), nw, 1, off, total);
-  }
-  {
-    std::vector<std::uint8_t> wall;
-    wall.reserve(nw);
-    each([&](std::size_t, int k, const ContactHistory&) { wall.push_back(static_cast<std::uint8_t>(k)); });
-    write_block(g, "wall", H5T_NATIVE_UINT8, wall.data(), nw, 1, off, total);
-  }
-  std::vector<double> h;
-  h.reserve(6 * nw);
-  each([&](std::size_t, int, const ContactHistory& c) {
-    h.insert(h.end(), c.xi.data(), c.xi.data() + 3);
-    h.insert(h.end(), c.Mh.data(), c.Mh.data() + 3);
-  });
-  write_block(g, "history", H5T_NATIVE_DOUBLE, h.data(), nw, 6, off, total);
+    w.finish();
+  };
+  column("particle", H5T_NATIVE_INT64, 1,
+         [&](std::size_t i, int, const ContactHistory&) { return static_cast<std::int64_t>(first_row + i); });
+  column("wall", H5T_NATIVE_UINT8, 1,
+         [](std::size_t, int k, const ContactHistory&) { return static_cast<std::uint8_t>(k); });
+  column("history", H5T_NATIVE_DOUBLE, 6, [](std::size_t, int, const ContactHistory& h) { return flat(h); });
   attr(f, "wall_contacts", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
   return total;
 }
@@ -345,7 +308,7 @@ void write_checkpoint(const std::string& path, const CheckpointSource& src, cons
       H g(H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
       for_each_field_with<kCheckpoint>(particles, [&](const auto& field, const auto& v) {
         using F = std::remove_cvref_t<decltype(field)>;
-        write_block(g, field.name, h5_type<typename F::scalar_type>(), v.data(), n, F::scalars, off, total);
+        write_rows(g, field.name, h5_type<typename F::scalar_type>(), v.data(), n, F::scalars, off, total);
       });
     }
     const std::uint64_t n_wall_contacts = write_wall_contacts(f, particles.wall_history, n, off, comm);
@@ -385,12 +348,12 @@ void write_checkpoint(const std::string& path, const CheckpointSource& src, cons
     extra.resize(n_extra);
     MPI_Bcast(extra.data(), static_cast<int>(n_extra), MPI_CHAR, 0, comm);
     attr(f, "extra_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(n_extra));
-    write_block(f, "extra", H5T_NATIVE_CHAR, extra.data(), rank == 0 ? n_extra : 0, 1, 0, n_extra);
+    write_rows(f, "extra", H5T_NATIVE_CHAR, extra.data(), rank == 0 ? n_extra : 0, 1, 0, n_extra);
     {
       m.extra_bytes = n_extra;
       const std::string rec = metadata_record(m);
       attr(f, "metadata_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(rec.size()));
-      write_block(f, "metadata", H5T_NATIVE_CHAR, rec.data(), rank == 0 ? rec.size() : 0, 1, 0, rec.size());
+      write_rows(f, "metadata", H5T_NATIVE_CHAR, rec.data(), rank == 0 ? rec.size() : 0, 1, 0, rec.size());
     }
     // Everything above is on disk before `complete` exists: a file without it was cut short.
     need(H5Fflush(f, H5F_SCOPE_GLOBAL), "flushing " + tmp);
