@@ -9,8 +9,7 @@
 
 namespace sid {
 
-DumpFrame dump_frame(const Simulation& sim) {
-  const ParticleStore& s = sim.store();
+DumpFrame dump_header(const Simulation& sim) {
   const Domain& d = sim.settings().domain;
   DumpFrame fr;
   fr.timestep = sim.counters().step;
@@ -18,9 +17,18 @@ DumpFrame dump_frame(const Simulation& sim) {
   fr.hi = d.hi;
   fr.bounds.clear();
   for (int a = 0; a < 3; ++a) fr.bounds += std::string(a ? " " : "") + (d.periodic[a] ? "pp" : "ff");
+  return fr;
+}
+
+DumpAtom dump_atom(const ParticleStore& s, std::size_t i) {
+  return {s.id[i], s.species[i] + 1, s.x[i], s.v[i], s.f[i], s.w[i], s.radius[i]};
+}
+
+DumpFrame dump_frame(const Simulation& sim) {
+  const ParticleStore& s = sim.store();
+  DumpFrame fr = dump_header(sim);
   fr.atoms.reserve(s.n_owned());
-  for (std::size_t i = 0; i < s.n_owned(); ++i)
-    fr.atoms.push_back({s.id[i], s.species[i] + 1, s.x[i], s.v[i], s.f[i], s.w[i], s.radius[i]});
+  for (std::size_t i = 0; i < s.n_owned(); ++i) fr.atoms.push_back(dump_atom(s, i));
   std::sort(fr.atoms.begin(), fr.atoms.end(),
             [](const DumpAtom& a, const DumpAtom& b) { return a.id < b.id; });
   return fr;
@@ -36,11 +44,19 @@ void write_dump(const std::string& path, const DumpFrame& fr) {
 }
 
 void append_dump(std::FILE* f, const DumpFrame& fr) {
+  append_dump_header(f, fr, fr.atoms.size());
+  append_dump_atoms(f, fr.atoms);
+}
+
+void append_dump_header(std::FILE* f, const DumpFrame& fr, std::size_t n) {
   std::fprintf(f, "ITEM: TIMESTEP\n%llu\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS %s\n",
-               static_cast<unsigned long long>(fr.timestep), fr.atoms.size(), fr.bounds.c_str());
+               static_cast<unsigned long long>(fr.timestep), n, fr.bounds.c_str());
   for (int a = 0; a < 3; ++a) std::fprintf(f, "%.17g %.17g\n", fr.lo[a], fr.hi[a]);
   std::fprintf(f, "ITEM: ATOMS id type x y z vx vy vz fx fy fz omegax omegay omegaz radius\n");
-  for (const auto& a : fr.atoms)
+}
+
+void append_dump_atoms(std::FILE* f, const std::vector<DumpAtom>& atoms) {
+  for (const auto& a : atoms)
     std::fprintf(f, "%lld %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
                  static_cast<long long>(a.id), a.type, a.x[0], a.x[1], a.x[2], a.v[0], a.v[1], a.v[2], a.f[0],
                  a.f[1], a.f[2], a.w[0], a.w[1], a.w[2], a.radius);

@@ -25,9 +25,15 @@ struct DumpFrame {
 };
 
 DumpFrame dump_frame(const Simulation& sim);
+// The frame of `sim` without its atoms (step, box, boundaries).
+DumpFrame dump_header(const Simulation& sim);
+DumpAtom dump_atom(const ParticleStore& s, std::size_t i);
 void write_dump(const std::string& path, const DumpFrame& frame);
 // Appends one frame to an open trajectory file (multi-frame LIGGGHTS dump).
 void append_dump(std::FILE* f, const DumpFrame& frame);
+// The same in parts: the header of a frame of n atoms, then its atoms (in id order) in any number of calls.
+void append_dump_header(std::FILE* f, const DumpFrame& header, std::size_t n);
+void append_dump_atoms(std::FILE* f, const std::vector<DumpAtom>& atoms);
 // Reads the first frame; columns are located by name, so LIGGGHTS dumps with any column order work.
 DumpFrame read_dump(const std::string& path);
 

@@ -46,12 +46,9 @@ RunOutputs::RunOutputs(fs::path dir, const RunConfig& cfg, Simulation& sim, Doma
   }
   if (!resuming) write_thermo();
   if (cfg.dump_every > 0) {
-    const DumpFrame fr = resuming ? DumpFrame{} : gather_frame(dump_frame(sim_), ex_.comm());
-    if (root_) {
-      traj_ = std::fopen((dir_ / "trajectory.dump").c_str(), resuming ? "a" : "w");
-      if (!traj_) throw std::runtime_error((dir_ / "trajectory.dump").string() + ": cannot write");
-      if (!resuming) append_dump(traj_, fr);
-    }
+    if (root_) traj_ = std::fopen((dir_ / "trajectory.dump").c_str(), resuming ? "a" : "w");
+    if (!resuming) append_gathered_dump(traj_, sim_, ex_.comm());  // rank 0 writes (if it could open it)
+    if (root_ && !traj_) throw std::runtime_error((dir_ / "trajectory.dump").string() + ": cannot write");
   }
 }
 
@@ -90,8 +87,7 @@ void RunOutputs::write_snapshot() {
 }
 
 void RunOutputs::write_frame() {
-  const DumpFrame fr = gather_frame(dump_frame(sim_), ex_.comm());
-  if (traj_) append_dump(traj_, fr);
+  append_gathered_dump(traj_, sim_, ex_.comm());
 }
 
 std::string RunOutputs::write_checkpoint(const Runner& runner) {
@@ -134,8 +130,7 @@ std::string RunOutputs::finish(const Runner& runner) {
   close();
   const std::string final_checkpoint = write_checkpoint(runner);  // to extend the run or reuse the bed
   if (cfg_.snapshot_every > 0 && sim_.counters().step % cfg_.snapshot_every != 0) write_snapshot();
-  const DumpFrame final_frame = gather_frame(dump_frame(sim_), ex_.comm());
-  if (root_) write_dump((dir_ / cfg_.final_dump).string(), final_frame);
+  write_gathered_dump((dir_ / cfg_.final_dump).string(), sim_, ex_.comm());
   return final_checkpoint;
 }
 
