@@ -1,7 +1,6 @@
 #include "io/checkpoint_rows.h"
 
 #include <algorithm>
-#include <cstring>
 #include <string>
 
 #include "io/checkpoint.h"
