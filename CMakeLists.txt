@@ -34,6 +34,7 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 add_library(sid_engine STATIC
   src/core/material_table.cpp
   src/core/particle_store.cpp
+  src/core/wall_history_table.cpp
   src/neighbor/neighbor_list.cpp
   src/neighbor/periodic_images.cpp
   src/physics/force_compute.cpp
@@ -146,6 +147,7 @@ add_library(sid_parallel STATIC
   io/parallel_output.cpp
   io/h5md_snapshot.cpp
   io/checkpoint.cpp
+  io/checkpoint_rows.cpp
   io/sensors_file.cpp
   io/sensors_xdmf.cpp
 )

@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <type_traits>
 
 #include "core/particle_fields.h"
+#include "io/checkpoint_rows.h"
 
 namespace sid {
 
@@ -17,7 +19,9 @@ namespace {
 
 // 2: pair keys are ids alone (1 also stored a periodic image code, which is ignored), mover touch flags.
 // 3: the metadata attributes again as a checksummed dataset (`metadata`), compared on read.
-constexpr int kFormatVersion = 3;
+// 4: wall histories as rows of the grains touching a wall (`wall_contacts`), not particles/wall_history (one
+//    entry per wall for every grain, 144 B per grain in the channel, nearly all zero).
+constexpr int kFormatVersion = 4;
 constexpr int kOldestReadable = 1;
 constexpr const char* kFormat = "sid-checkpoint";
 
@@ -70,32 +74,6 @@ void string_attr(hid_t obj, const char* name, const std::string& value) {
   H sp(H5Screate(H5S_SCALAR), H5Sclose);
   H a(need_id(H5Acreate2(obj, name, t, sp, H5P_DEFAULT, H5P_DEFAULT), name), H5Aclose);
   need(H5Awrite(a, t, value.empty() ? "" : value.data()), name);
-}
-
-// Collective write of this rank's `rows` x `width` block at row `offset` of a {total, width} dataset.
-void write_block(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows, hsize_t width,
-                 hsize_t offset, hsize_t total) {
-  const hsize_t dims[2] = {total, width};
-  H fs(H5Screate_simple(2, dims, nullptr), H5Sclose);
-  H dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  if (total > 0) {
-    const hsize_t chunk[2] = {std::min<hsize_t>(total, std::max<hsize_t>(1, 65536 / width)), width};
-    need(H5Pset_chunk(dcpl, 2, chunk), name);
-    need(H5Pset_fletcher32(dcpl), name);  // per-chunk checksum: a flipped bit is an error on read
-  }
-  H d(need_id(H5Dcreate2(group, name, type, fs, H5P_DEFAULT, dcpl, H5P_DEFAULT), name), H5Dclose);
-  const hsize_t start[2] = {offset, 0}, count[2] = {rows, width};
-  if (rows > 0)
-    need(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr), name);
-  else
-    H5Sselect_none(fs);
-  H ms(H5Screate_simple(2, count, nullptr), H5Sclose);
-  if (rows == 0) H5Sselect_none(ms);
-  if (total == 0) return;  // same on every rank: nothing to write
-  H x(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
-  H5Pset_dxpl_mpio(x, H5FD_MPIO_COLLECTIVE);  // filtered datasets need collective writes
-  const double dummy = 0;                     // HDF5 refuses a null buffer even for an empty selection
-  need(H5Dwrite(d, type, ms, fs, x, rows > 0 ? data : &dummy), std::string("writing ") + name);
 }
 
 template <class T>
@@ -158,6 +136,10 @@ hid_t h5_type() {
   else
     static_assert(sizeof(T) == 0, "no HDF5 type for this field scalar");
 }
+// A history as its 6 scalars in file order: xi, then Mh.
+std::array<double, 6> flat(const ContactHistory& h) {
+  return {h.xi[0], h.xi[1], h.xi[2], h.Mh[0], h.Mh[1], h.Mh[2]};
+}
 std::vector<ContactHistory> unflat_h(const std::vector<double>& o) {
   std::vector<ContactHistory> v(o.size() / 6);
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -193,7 +175,8 @@ struct Silence {  // HDF5 prints its error stack by default; our messages say wh
 // floats for exactness. Stored again as a Fletcher32 dataset: an attribute edited by hand, or flipped on
 // disk, no longer matches it.
 struct MetaScalars {
-  std::uint64_t particles = 0, pairs = 0, movers = 0, extra_bytes = 0;
+  int version = kFormatVersion;  // format 4 added the wall contact count
+  std::uint64_t particles = 0, pairs = 0, movers = 0, extra_bytes = 0, wall_contacts = 0;
   int walls = 0;
   Vec3 box_lo, box_hi;
   std::uint64_t step = 0;
@@ -213,11 +196,12 @@ std::string metadata_record(const MetaScalars& m) {
       u(m.particles), u(m.pairs), u(m.movers), u(m.extra_bytes), m.walls, m.box_lo.x(), m.box_lo.y(),
       m.box_lo.z(), m.box_hi.x(), m.box_hi.y(), m.box_hi.z(), u(m.step), m.time, u(m.rebuilds), u(m.lost),
       u(m.movers_removed), u(m.stale_springs));
-  return std::string(buf) + "rng_state " + m.rng + "\nconfig\n" + m.config;
+  const std::string walls = m.version >= 4 ? "wall_contacts " + std::to_string(m.wall_contacts) + "\n" : "";
+  return std::string(buf) + walls + "rng_state " + m.rng + "\nconfig\n" + m.config;
 }
 
-// One column at a time, each freed before the next: a settled bed holds about 2 pair records per grain,
-// and all columns at once doubled the writer's memory.
+// One column at a time, streamed in pieces (io/checkpoint_rows.h) from one pass over the source each: a
+// settled bed holds about 2 pair records per grain, and a whole column of histories was 48 B per pair.
 // Returns this rank's record count.
 std::uint64_t write_pair_records(hid_t f, const char* name, const PairSource& each, MPI_Comm comm) {
   hsize_t np = 0;
@@ -225,30 +209,77 @@ std::uint64_t write_pair_records(hid_t f, const char* name, const PairSource& ea
   hsize_t off = 0, total = 0;
   layout(comm, np, off, total);
   H g(H5Gcreate2(f, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-  {
-    std::vector<std::int64_t> id;
-    id.reserve(np);
-    each([&](const PairRecord& p) { id.push_back(p.key.lo); });
-    write_block(g, "lo", H5T_NATIVE_INT64, id.data(), np, 1, off, total);
-    id.clear();
-    each([&](const PairRecord& p) { id.push_back(p.key.hi); });
-    write_block(g, "hi", H5T_NATIVE_INT64, id.data(), np, 1, off, total);
-  }
-  {
-    std::vector<std::uint8_t> touched;
-    touched.reserve(np);
-    each([&](const PairRecord& p) { touched.push_back(p.touched ? 1 : 0); });
-    write_block(g, "touched", H5T_NATIVE_UINT8, touched.data(), np, 1, off, total);
-  }
-  std::vector<double> h;
-  h.reserve(6 * np);
-  each([&](const PairRecord& p) {
-    h.insert(h.end(), p.h.xi.data(), p.h.xi.data() + 3);
-    h.insert(h.end(), p.h.Mh.data(), p.h.Mh.data() + 3);
-  });
-  write_block(g, "history", H5T_NATIVE_DOUBLE, h.data(), np, 6, off, total);
+  const auto column = [&](const char* dataset, hid_t type, hsize_t width, auto&& row_of) {
+    RowWriter w(g, dataset, type, width, np, off, total);
+    each([&](const PairRecord& p) {
+      const auto row = row_of(p);
+      w.append(&row);
+    });
+    w.finish();
+  };
+  column("lo", H5T_NATIVE_INT64, 1, [](const PairRecord& p) { return p.key.lo; });
+  column("hi", H5T_NATIVE_INT64, 1, [](const PairRecord& p) { return p.key.hi; });
+  column("touched", H5T_NATIVE_UINT8, 1,
+         [](const PairRecord& p) { return static_cast<std::uint8_t>(p.touched ? 1 : 0); });
+  column("history", H5T_NATIVE_DOUBLE, 6, [](const PairRecord& p) { return flat(p.h); });
   attr(f, name, H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
   return np;
+}
+
+// The wall histories that are not zero, one row each: the particle's row in particles/, the wall, xi and Mh.
+// Returns the total over the ranks.
+std::uint64_t write_wall_contacts(hid_t f, const WallHistoryTable& table, std::size_t n_owned,
+                                  hsize_t first_row, MPI_Comm comm) {
+  const auto each = [&](auto&& visit) {
+    table.for_each_held([&](std::size_t i, int k, const ContactHistory& h) {
+      if (i < n_owned) visit(i, k, h);
+    });
+  };
+  hsize_t nw = 0;
+  each([&](std::size_t, int, const ContactHistory&) { ++nw; });
+  hsize_t off = 0, total = 0;
+  layout(comm, nw, off, total);
+  H g(H5Gcreate2(f, "wall_contacts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  const auto column = [&](const char* dataset, hid_t type, hsize_t width, auto&& row_of) {
+    RowWriter w(g, dataset, type, width, nw, off, total);
+    each([&](std::size_t i, int k, const ContactHistory& h) {
+      const auto row = row_of(i, k, h);
+      w.append(&row);
+    });
+    w.finish();
+  };
+  column("particle", H5T_NATIVE_INT64, 1,
+         [&](std::size_t i, int, const ContactHistory&) { return static_cast<std::int64_t>(first_row + i); });
+  column("wall", H5T_NATIVE_UINT8, 1,
+         [](std::size_t, int k, const ContactHistory&) { return static_cast<std::uint8_t>(k); });
+  column("history", H5T_NATIVE_DOUBLE, 6, [](std::size_t, int, const ContactHistory& h) { return flat(h); });
+  attr(f, "wall_contacts", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(total));
+  return total;
+}
+
+// Formats 4 on: the rows write_wall_contacts made, into the table of the n particles read.
+void read_wall_contacts(hid_t f, WallHistoryTable& table, std::uint64_t n, const std::string& path) {
+  const auto nw = read_attr<std::uint64_t>(f, "wall_contacts", H5T_NATIVE_UINT64, path);
+  H g(H5Gopen2(f, "wall_contacts", H5P_DEFAULT), H5Gclose);
+  if (g < 0) throw CheckpointError(path + ": group wall_contacts is missing");
+  const auto row = read_all<std::int64_t>(g, "particle", H5T_NATIVE_INT64, nw, 1, path);
+  const auto wall = read_all<std::uint8_t>(g, "wall", H5T_NATIVE_UINT8, nw, 1, path);
+  const auto h = unflat_h(read_all<double>(g, "history", H5T_NATIVE_DOUBLE, nw, 6, path));
+  for (std::size_t k = 0; k < nw; ++k) {
+    if (row[k] < 0 || static_cast<std::uint64_t>(row[k]) >= n || wall[k] >= table.n_walls())
+      throw CheckpointError(path + ": wall_contacts row " + std::to_string(k) + " names no particle or wall");
+    table.set(static_cast<std::size_t>(row[k]), wall[k], h[k]);
+  }
+}
+
+// Formats 1 to 3: one entry per wall for every particle (one zero entry each without walls).
+void read_dense_wall_history(hid_t particles, WallHistoryTable& table, std::uint64_t n,
+                             const std::string& path) {
+  const int nw = table.n_walls();
+  const auto h = unflat_h(read_all<double>(particles, "wall_history", H5T_NATIVE_DOUBLE, n,
+                                           6 * static_cast<hsize_t>(std::max(nw, 1)), path));
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < nw; ++k) table.set(i, k, h[i * nw + k]);
 }
 
 PairSource records_of(const std::vector<PairRecord>& recs) {
@@ -277,17 +308,10 @@ void write_checkpoint(const std::string& path, const CheckpointSource& src, cons
       H g(H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
       for_each_field_with<kCheckpoint>(particles, [&](const auto& field, const auto& v) {
         using F = std::remove_cvref_t<decltype(field)>;
-        const hsize_t per = field.per_particle(particles.n_walls);
-        if (per > 0) {
-          write_block(g, field.name, h5_type<typename F::scalar_type>(), v.data(), n, F::scalars * per, off,
-                      total);
-        } else {  // a per-wall field without walls: one zero entry per particle keeps the layout fixed
-          const std::vector<typename F::scalar_type> zero(F::scalars * n, 0);
-          write_block(g, field.name, h5_type<typename F::scalar_type>(), zero.data(), n, F::scalars, off,
-                      total);
-        }
+        write_rows(g, field.name, h5_type<typename F::scalar_type>(), v.data(), n, F::scalars, off, total);
       });
     }
+    const std::uint64_t n_wall_contacts = write_wall_contacts(f, particles.wall_history, n, off, comm);
     const std::uint64_t n_pairs = write_pair_records(f, "pairs", src.pairs, comm);
     write_pair_records(f, "mover_contacts", records_of(st.movers), comm);
     layout(comm, n, off, total);
@@ -303,7 +327,7 @@ void write_checkpoint(const std::string& path, const CheckpointSource& src, cons
     MPI_Allreduce(MPI_IN_PLACE, sums, 5, MPI_UINT64_T, MPI_SUM, comm);
     m.lost = sums[0], m.movers_removed = sums[1], m.stale_springs = sums[2], m.pairs = sums[3],
     m.movers = sums[4];
-    m.config = meta.config_text, m.rng = meta.rng_state;
+    m.config = meta.config_text, m.rng = meta.rng_state, m.wall_contacts = n_wall_contacts;
     attr(f, "particles", H5T_NATIVE_UINT64, m.particles);
     attr(f, "walls", H5T_NATIVE_INT, m.walls);
     vec_attr(f, "box_lo", m.box_lo);
@@ -324,12 +348,12 @@ void write_checkpoint(const std::string& path, const CheckpointSource& src, cons
     extra.resize(n_extra);
     MPI_Bcast(extra.data(), static_cast<int>(n_extra), MPI_CHAR, 0, comm);
     attr(f, "extra_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(n_extra));
-    write_block(f, "extra", H5T_NATIVE_CHAR, extra.data(), rank == 0 ? n_extra : 0, 1, 0, n_extra);
+    write_rows(f, "extra", H5T_NATIVE_CHAR, extra.data(), rank == 0 ? n_extra : 0, 1, 0, n_extra);
     {
       m.extra_bytes = n_extra;
       const std::string rec = metadata_record(m);
       attr(f, "metadata_bytes", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(rec.size()));
-      write_block(f, "metadata", H5T_NATIVE_CHAR, rec.data(), rank == 0 ? rec.size() : 0, 1, 0, rec.size());
+      write_rows(f, "metadata", H5T_NATIVE_CHAR, rec.data(), rank == 0 ? rec.size() : 0, 1, 0, rec.size());
     }
     // Everything above is on disk before `complete` exists: a file without it was cut short.
     need(H5Fflush(f, H5F_SCOPE_GLOBAL), "flushing " + tmp);
@@ -395,13 +419,16 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
     if (g < 0) throw CheckpointError(path + ": group particles is missing");
     for_each_field_with<kCheckpoint>(st, [&](const auto& field, auto& v) {
       using F = std::remove_cvref_t<decltype(field)>;
-      const hsize_t per = field.per_particle(st.n_walls);
       const auto flat = read_all<typename F::scalar_type>(g, field.name, h5_type<typename F::scalar_type>(),
-                                                          n, F::scalars * std::max<hsize_t>(per, 1), path);
-      v.resize(n * per);  // a per-wall field without walls: the zero block is read and dropped
-      if (per > 0 && n > 0)
-        std::memcpy(static_cast<void*>(v.data()), flat.data(), flat.size() * sizeof(flat[0]));
+                                                          n, F::scalars, path);
+      v.resize(n);
+      if (n > 0) std::memcpy(static_cast<void*>(v.data()), flat.data(), flat.size() * sizeof(flat[0]));
     });
+    st.wall_history.reset(st.n_walls, n);
+    if (version >= 4)
+      read_wall_contacts(f, st.wall_history, n, path);
+    else
+      read_dense_wall_history(g, st.wall_history, n, path);
     {
       const auto np = read_attr<std::uint64_t>(f, "pairs", H5T_NATIVE_UINT64, path);
       H p(H5Gopen2(f, "pairs", H5P_DEFAULT), H5Gclose);
@@ -432,6 +459,9 @@ RestartState read_checkpoint(const std::string& path, MPI_Comm comm, CheckpointM
       const auto nb = read_attr<std::uint64_t>(f, "metadata_bytes", H5T_NATIVE_UINT64, path);
       const auto bytes = read_all<char>(f, "metadata", H5T_NATIVE_CHAR, nb, 1, path);
       MetaScalars m;
+      m.version = version;
+      if (version >= 4)
+        m.wall_contacts = read_attr<std::uint64_t>(f, "wall_contacts", H5T_NATIVE_UINT64, path);
       m.particles = n, m.walls = st.n_walls, m.box_lo = st.box_lo, m.box_hi = st.box_hi, m.step = st.step;
       m.time = st.time, m.rebuilds = st.rebuilds, m.lost = st.lost, m.movers_removed = st.movers_removed;
       m.stale_springs = st.stale_springs, m.config = config, m.rng = rng;
