@@ -8,15 +8,15 @@ namespace sid {
 // very rough ones far looser). Every preset starts the column at 0.5 m/s (x R / 1.25 mm) with the decks' pour
 // restitution (0.06) and no rolling damping; the final material is applied after the fill. The friction
 // values were tuned on 64 R x 16 R x 48 R channels of the base material (docs/preparation.md has every run):
-// phi0 is 0.621 at mu 0.05, 0.605 at 0.15, 0.597 at 0.2, 0.592 at 0.25, 0.567 at (0.3, mu_r 0.1), 0.549 at
-// (0.3, mu_r 0.2), 0.47 with the final material's own mu 1, mu_r 0.8.
+// with the fill coming to rest at its friction, phi0 is 0.625 at mu 0.05, 0.621 at 0.065, 0.617 at 0.08,
+// 0.614 at 0.1, 0.593 at 0.25 and 0.551 at (0.3, mu_r 0.2); earlier tuning runs in docs/preparation.md.
 FillRecipe preset_recipe(const std::string& preset) {
   FillRecipe r;
   r.restitution = 0.06;
   r.rolling_damping = 0.0;
   r.speed_at_base_radius = 0.5;
   if (preset == "compact") {
-    r.friction = 0.05;
+    r.friction = 0.07;  // 0.05 before the fill came to rest at its friction (issue 15): 0.625 then
     r.rolling_friction = 0.0;
     return r;
   }

@@ -50,42 +50,53 @@ double FillStage::steps_left(std::uint64_t in_block) const {
 bool FillStage::done(Simulation& sim) {
   steps_ += plan_.fill_block;
   const GlobalSettle gs = global_settle(sim, comm_, plan_.v_tol);
-  if (log_) log_(landed_ ? "fill_rest" : "fill", gs);
+  if (log_) log_(phase_ == kFalling ? "fill" : "fill_rest", gs);
   // Landed: fewer than 1 in 100 grains still move faster than a tenth of the arrival speed (a few splashed
   // grains may still fly; those above the bed are shaved, the rest land while settling).
   const std::int64_t n_fast = comm_.sum_all(count_faster(sim, 0.1 * v_arrive_));
   // Not before the top of the column can have arrived (a column released at rest has nothing fast yet).
   const double g = std::max(plan_.gravity, 1e-12);
   const bool arrived = static_cast<double>(steps_) * plan_.dt >= (v_arrive_ - plan_.speed) / g;
-  if (!landed_ && arrived && n_fast * 100 <= gs.free) {
+  const bool at_rest = gs.unbalanced < plan_.fill_unbalanced_tol;
+  if (phase_ == kFalling && arrived && n_fast * 100 <= gs.free) {
     // Landed: the bed still rings from the impact (a stiff bed over-compressed by up to 2x its weight while
     // its grains are already slow). The final material would lock that state in (docs/preparation.md), so
-    // the bed is shaved now and comes to rest in static balance at the fill's friction, damped, first.
-    landed_ = true;
-    shave(sim);
+    // the bed first comes to rest in static balance at the fill's friction, damped. Most of the excess goes
+    // now, 3 R_max above the target: the bed still sinks as it comes to rest (measured up to 2 R), and what
+    // a shave at rest takes off the top unloads the layers below it, locking lateral stress near the surface.
+    phase_ = kResting;
     sim.set_viscous(plan_.gamma);
+    shave(sim, plan_.shave_z + 3.0 * plan_.r_max);
+  } else if (phase_ == kResting && at_rest) {
+    // At rest: shaved to the target height, then at rest again.
+    if (!shave_) return true;
+    phase_ = kShaved;
+    shave(sim, plan_.shave_z);
+  } else if (phase_ == kShaved && at_rest) {
+    return true;
   }
-  if (landed_ && gs.unbalanced < plan_.fill_unbalanced_tol) return true;
   if (steps_ >= plan_.max_steps)
-    throw CollectiveError(landed_ ? "the landed fill did not come to rest within [prepare] max_steps = " +
-                                        std::to_string(plan_.max_steps) + " steps (unbalanced force " +
-                                        std::to_string(gs.unbalanced) + ", fill_unbalanced " +
-                                        std::to_string(plan_.fill_unbalanced_tol) + ")"
-                                  : "the fill did not land within [prepare] max_steps = " +
-                                        std::to_string(plan_.max_steps) + " steps");
+    throw CollectiveError(phase_ != kFalling
+                              ? "the landed fill did not come to rest within [prepare] max_steps = " +
+                                    std::to_string(plan_.max_steps) + " steps (unbalanced force " +
+                                    std::to_string(gs.unbalanced) + ", fill_unbalanced " +
+                                    std::to_string(plan_.fill_unbalanced_tol) + ")"
+                              : "the fill did not land within [prepare] max_steps = " +
+                                    std::to_string(plan_.max_steps) + " steps");
   return false;
 }
 
 void FillStage::resume(Simulation& sim) {
-  if (landed_) sim.set_viscous(plan_.gamma);
+  if (phase_ != kFalling) sim.set_viscous(plan_.gamma);
 }
 
-void FillStage::shave(Simulation& sim) {
+void FillStage::shave(Simulation& sim, double z) {
   if (!shave_) return;
-  const std::int64_t gone = comm_.sum_all(static_cast<std::int64_t>(sim.remove_above(plan_.shave_z)));
+  const std::int64_t gone = comm_.sum_all(static_cast<std::int64_t>(sim.remove_above(z)));
   if (!quiet_)
-    std::printf("sid prepare: landed after %llu steps; shaved %lld grains above %.4g m\n",
-                static_cast<unsigned long long>(steps_), static_cast<long long>(gone), plan_.shave_z);
+    std::printf("sid prepare: %s after %llu steps; shaved %lld grains above %.4g m\n",
+                phase_ == kShaved ? "at rest" : "landed", static_cast<unsigned long long>(steps_),
+                static_cast<long long>(gone), z);
 }
 
 void FillStage::leave(Simulation& sim) {

@@ -22,9 +22,10 @@ GlobalSettle global_settle(const Simulation& sim, Communicator& comm, double v_t
 // Called with the stage name and the indicators after every block (the preparation log).
 using SettleLog = std::function<void(const char* stage, const GlobalSettle&)>;
 
-// The column falls until fewer than 1 in 100 grains move faster than a tenth of the arrival speed; then
-// grains above the target height are shaved and the bed comes to rest with the settle damping on until its
-// contacts balance its weight to plan.fill_unbalanced_tol; then the final material applies.
+// The column falls until fewer than 1 in 100 grains move faster than a tenth of the arrival speed; then the
+// bed is shaved to 3 R_max above the target height and comes to rest with the settle damping on until its
+// contacts balance its weight to plan.fill_unbalanced_tol, is shaved to the target height, and comes to
+// rest again; then the final material applies.
 class FillStage : public Stage {
  public:
   FillStage(const PreparePlan& plan, double column_top, double floor_z, MaterialTable final_mt, bool shave,
@@ -35,15 +36,15 @@ class FillStage : public Stage {
   void leave(Simulation& sim) override;
   double steps_left(std::uint64_t in_block) const override;
   void resume(Simulation& sim) override;
-  nlohmann::json state() const override { return {{"fill_steps", steps_}, {"landed", landed_}}; }
+  nlohmann::json state() const override { return {{"fill_steps", steps_}, {"phase", phase_}}; }
   void restore(const nlohmann::json& j) override {
     steps_ = j.at("fill_steps").get<std::uint64_t>();
-    landed_ = j.value("landed", false);
+    phase_ = j.value("phase", 0);
   }
   std::uint64_t steps() const { return steps_; }
 
  private:
-  void shave(Simulation& sim);  // grains above the target height go (the decks' delete_atoms)
+  void shave(Simulation& sim, double z);  // grains above z go (the decks' delete_atoms)
   PreparePlan plan_;
   double v_arrive_ = 0, expected_ = 0;
   MaterialTable final_mt_;
@@ -52,7 +53,9 @@ class FillStage : public Stage {
   SettleLog log_;
   bool quiet_;
   std::uint64_t steps_ = 0;
-  bool landed_ = false;  // landed, damped, waiting for static balance at the fill's friction
+  // Falling; landed and coming to rest (damped, at the fill friction); shaved and coming to rest again.
+  enum Phase : int { kFalling = 0, kResting = 1, kShaved = 2 };
+  int phase_ = kFalling;
 };
 
 // A resettle's first stage, the last step of a pour repeated with the new grain: the swapped bed comes to
