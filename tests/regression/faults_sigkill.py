@@ -100,7 +100,9 @@ at_random = rng.uniform(0.2, 0.8) * t_ref
 
 
 def random_moment(t):
-    return t > at_random
+    # A host that speeds up after the reference run can finish the segment before the random time: then the
+    # kill lands once 90 % of the run's thermo rows are out, still mid-run.
+    return t > at_random or rows("RUN/thermo.csv") - 1 >= 0.9 * STEPS / 100
 
 
 triggers = [("soon after the start", soon_after_start), ("during a checkpoint write", during_checkpoint_write),

@@ -160,15 +160,14 @@ elif MODE == "signal":
         open(f"{name}.toml", "w").write(cfg)
     run(["prepare", "straight.toml", "-q"])
     ref = json.load(open("straight/summary.json"))
-    stops = 0
-    for sig, row, stage in ((signal.SIGTERM, "fill", "fill"), (signal.SIGUSR1, "fill_rest", "fill"),
-                            (signal.SIGTERM, "settle", "settle")):
-        args = [SID, "prepare", "stopped.toml", "-q"] + (["--resume"] if stops else [])
+
+    def stop_at(name, row, stage, sig, resume):
+        """Runs `sid prepare NAME.toml`, sends sig once the log's last row is a `row` row; wants exit 75 and a
+        stage checkpoint of `stage`."""
+        args = [SID, "prepare", f"{name}.toml", "-q"] + (["--resume"] if resume else [])
         p = subprocess.Popen(args, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        t0 = time.time()
-        log = "stopped/prepare_log.csv"
-        # Wait until the wanted stage shows in the (flushed) log.
-        while time.time() - t0 < 120 and p.poll() is None:
+        t0, log = time.time(), f"{name}/prepare_log.csv"
+        while time.time() - t0 < 120 and p.poll() is None:  # the log is flushed row by row
             rows = [r for r in open(log).read().split("\n")[1:] if r] if os.path.exists(log) else []
             if rows and rows[-1].startswith(row + ","):
                 break
@@ -176,9 +175,13 @@ elif MODE == "signal":
         os.kill(p.pid, sig)
         out, err = p.communicate(timeout=120)
         if p.returncode != 75 or "preparation checkpoint (" + stage not in err:
-            sys.exit(f"FAIL: {signal.Signals(sig).name} at a {row} row -> rc {p.returncode}\n{out}\n{err}")
-        print(f"ok: {signal.Signals(sig).name} at a {row} row -> exit 75:", err.strip().splitlines()[-1][:100])
-        stops += 1
+            sys.exit(f"FAIL: {signal.Signals(sig).name} at a {row} row of {name} -> rc {p.returncode}\n{out}\n{err}")
+        print(f"ok: {signal.Signals(sig).name} at a {row} row of {name} -> exit 75:",
+              err.strip().splitlines()[-1][:100])
+
+    for k, (sig, row, stage) in enumerate(((signal.SIGTERM, "fill", "fill"), (signal.SIGUSR1, "fill_rest", "fill"),
+                                           (signal.SIGTERM, "settle", "settle"))):
+        stop_at("stopped", row, stage, sig, k > 0)
     run(["prepare", "stopped.toml", "-q", "--resume"])
     if os.path.exists("stopped/prepare_checkpoint.h5"):
         sys.exit("FAIL: the stage checkpoint was not removed after the preparation finished")
@@ -194,18 +197,7 @@ elif MODE == "signal":
         open(f"{name}.toml", "w").write(swap)
     run(["prepare", "swap_straight.toml", "-q"])
     for k, (sig, stage) in enumerate(((signal.SIGUSR1, "relax"), (signal.SIGTERM, "settle"))):
-        args = [SID, "prepare", "swap_stopped.toml", "-q"] + (["--resume"] if k else [])
-        p = subprocess.Popen(args, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        t0, log = time.time(), "swap_stopped/prepare_log.csv"
-        while time.time() - t0 < 120 and p.poll() is None:
-            rows = [r for r in open(log).read().split("\n")[1:] if r] if os.path.exists(log) else []
-            if rows and rows[-1].startswith(stage + ","):
-                break
-            time.sleep(0.05)
-        os.kill(p.pid, sig)
-        out, err = p.communicate(timeout=120)
-        if p.returncode != 75 or "preparation checkpoint (" + stage not in err:
-            sys.exit(f"FAIL: {signal.Signals(sig).name} in the resettle's {stage} -> rc {p.returncode}\n{out}\n{err}")
+        stop_at("swap_stopped", stage, stage, sig, k > 0)
     run(["prepare", "swap_stopped.toml", "-q", "--resume"])
     if open("swap_straight/bed.dump").read() != open("swap_stopped/bed.dump").read():
         sys.exit("FAIL: the resumed resettle ended in another bed")
