@@ -7,6 +7,27 @@
 
 namespace sid {
 
+namespace {
+
+// f(pi, pj, force_i) for every grain-grain contact of the current state, counted once over all ranks (by the
+// owner of its lower-id grain), frozen pairs left out; pi, pj are the positions the contact is seen at. The
+// force is the whole contact law's (normal and tangential springs, rolling, cohesion) as the pass computes
+// it: the Love-Weber stress is sigma V = sum over contacts of f (x) l, l the branch vector.
+template <class F>
+void for_each_counted_grain_contact(const Simulation& sim, F&& f) {
+  const ParticleStore& s = sim.store();
+  const Domain& d = sim.settings().domain;
+  for (const ContactRecord& c : sim.contacts_now()) {
+    if (c.j < 0 || s.mover(c.i) || s.mover(c.j)) continue;  // grain pairs only
+    const std::size_t i = c.i, j = c.j;
+    const std::size_t lo = s.id[i] < s.id[j] ? i : j;
+    if (lo >= s.n_owned() || (s.frozen(i) && s.frozen(j))) continue;
+    f(image_position(s, i, d), image_position(s, j, d), c.force_i);
+  }
+}
+
+}  // namespace
+
 OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double bin, int bins, double x_lo,
                                    double x_hi) {
   OverlapBins o;
@@ -38,22 +59,15 @@ OverlapBins pair_overlaps_by_depth(const Simulation& sim, double surface, double
       o.count[kb] += 1;
     }
   }
-  // Love-Weber stress: sigma_zz V = sum over contacts of f_z l_z (l = branch vector), with the full contact
-  // force of the law (normal spring, tangential spring, rolling, cohesion) as the force pass computes it.
-  for (const ContactRecord& c : sim.contacts_now()) {
-    if (c.j < 0 || s.mover(c.i) || s.mover(c.j)) continue;  // grain pairs only
-    const std::size_t i = c.i, j = c.j;
-    const std::size_t lo = s.id[i] < s.id[j] ? i : j;
-    if (lo >= s.n_owned() || (s.frozen(i) && s.frozen(j))) continue;
-    const Vec3 pi = image_position(s, i, d), pj = image_position(s, j, d);
+  for_each_counted_grain_contact(sim, [&](const Vec3& pi, const Vec3& pj, const Vec3& f) {
     const int kb = static_cast<int>(std::floor((surface - 0.5 * (pi[2] + pj[2])) / bin));
-    if (kb < 0 || kb >= bins) continue;
-    o.stress_zz_whole[kb] += c.force_i[2] * (pi[2] - pj[2]);
+    if (kb < 0 || kb >= bins) return;
+    o.stress_zz_whole[kb] += f[2] * (pi[2] - pj[2]);
     const double xm = 0.5 * (pi[0] + pj[0]);
-    if (xm < x_lo || xm >= x_hi) continue;
-    o.stress_zz[kb] += c.force_i[2] * (pi[2] - pj[2]);
-    o.stress_xx[kb] += c.force_i[0] * (pi[0] - pj[0]);
-  }
+    if (xm < x_lo || xm >= x_hi) return;
+    o.stress_zz[kb] += f[2] * (pi[2] - pj[2]);
+    o.stress_xx[kb] += f[0] * (pi[0] - pj[0]);
+  });
   return o;
 }
 
@@ -63,23 +77,17 @@ StressBands stress_bands(const Simulation& sim, double floor, double top, int n,
   b.stress_xx.assign(n, 0.0);
   b.weight_above.assign(n, 0.0);
   const ParticleStore& s = sim.store();
-  const Domain& d = sim.settings().domain;
   const double h = (top - floor) / n, g = sim.settings().gravity.norm();
   for (std::size_t i = 0; i < s.n_owned(); ++i)
     for (int k = 0; k < n; ++k)
       if (s.x[i][2] > floor + (k + 0.5) * h) b.weight_above[k] += s.mass[i] * g;
-  for (const ContactRecord& c : sim.contacts_now()) {
-    if (c.j < 0 || s.mover(c.i) || s.mover(c.j)) continue;
-    const std::size_t i = c.i, j = c.j;
-    const std::size_t lo = s.id[i] < s.id[j] ? i : j;
-    if (lo >= s.n_owned() || (s.frozen(i) && s.frozen(j))) continue;
-    const Vec3 pi = image_position(s, i, d), pj = image_position(s, j, d);
+  for_each_counted_grain_contact(sim, [&](const Vec3& pi, const Vec3& pj, const Vec3& f) {
     const Vec3 m = 0.5 * (pi + pj);
     const int k = static_cast<int>(std::floor((m[2] - floor) / h));
-    if (k < 0 || k >= n || m[0] < x_lo || m[0] >= x_hi) continue;
-    b.stress_zz[k] += c.force_i[2] * (pi[2] - pj[2]);
-    b.stress_xx[k] += c.force_i[0] * (pi[0] - pj[0]);
-  }
+    if (k < 0 || k >= n || m[0] < x_lo || m[0] >= x_hi) return;
+    b.stress_zz[k] += f[2] * (pi[2] - pj[2]);
+    b.stress_xx[k] += f[0] * (pi[0] - pj[0]);
+  });
   return b;
 }
 
