@@ -14,6 +14,8 @@ option(SID_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" O
 option(SID_NATIVE "Tune for the build machine (-march=native; the release preset turns it on)" OFF)
 
 add_compile_options(-Wall -Wextra)
+# sqrt never sets errno then, so the batched contact kernel vectorises (results are the same: IEEE sqrt).
+add_compile_options(-fno-math-errno)
 if(SID_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "neighbor/periodic_images.h"
+#include "physics/contact_batch.h"
 #include "physics/contact_law.h"
 
 namespace sid {
@@ -61,6 +62,71 @@ SID_HOT_INLINE void for_each_mover_partner(const ParticleStore& s, const Neighbo
       }
 }
 
+// Lane l of the batch: the state of pair (i, j), i the lower id, j at its image relative to i (the same
+// arithmetic for every copy of the contact, so every rank computes the same bits).
+SID_HOT_INLINE void gather_pair(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d,
+                                PairBatch& b, int l) {
+  const Vec3& xi = s.x[i];
+  double xj0 = s.x[j][0], xj1 = s.x[j][1], xj2 = s.x[j][2];
+  if (s.img[i] != s.img[j]) [[unlikely]] {
+    const Vec3 xj = partner_position(s, i, j, d);
+    xj0 = xj[0], xj1 = xj[1], xj2 = xj[2];
+  }
+  b.dx[l] = xi[0] - xj0, b.dy[l] = xi[1] - xj1, b.dz[l] = xi[2] - xj2;
+  const Vec3 &vi = s.v[i], &vj = s.v[j];
+  b.vx[l] = vi[0] - vj[0], b.vy[l] = vi[1] - vj[1], b.vz[l] = vi[2] - vj[2];
+  const Vec3 &wi = s.w[i], &wj = s.w[j];
+  b.wix[l] = wi[0], b.wiy[l] = wi[1], b.wiz[l] = wi[2];
+  b.wjx[l] = wj[0], b.wjy[l] = wj[1], b.wjz[l] = wj[2];
+  b.Ri[l] = s.radius[i], b.Rj[l] = s.radius[j];
+  b.mi[l] = s.mass[i], b.mj[l] = s.mass[j];
+  b.frozen_i[l] = s.frozen(i) ? 1.0 : 0.0;
+  b.frozen_j[l] = s.frozen(j) ? 1.0 : 0.0;
+}
+
+SID_HOT_INLINE ContactHistory lane_history(const PairBatch& b, int l) {
+  ContactHistory h;
+  h.xi = Vec3(b.xi0[l], b.xi1[l], b.xi2[l]);
+  h.Mh = Vec3(b.mh0[l], b.mh1[l], b.mh2[l]);
+  return h;
+}
+
+// The constants every pair shares when the table has one value (one species, or species alike), else null.
+const PairConstants* uniform_constants(const MaterialTable& mt) {
+  const PairConstants& p = mt.pair(0, 0);
+  for (int a = 0; a < mt.species_count(); ++a)
+    for (int b = 0; b < mt.species_count(); ++b) {
+      const PairConstants& q = mt.pair(a, b);
+      if (q.E_eff != p.E_eff || q.G_eff != p.G_eff || q.damping_factor != p.damping_factor ||
+          q.shear_damping_ratio != p.shear_damping_ratio || q.friction != p.friction ||
+          q.rolling_friction != p.rolling_friction || q.rolling_damping != p.rolling_damping ||
+          q.cohesion != p.cohesion)
+        return nullptr;
+    }
+  return &p;
+}
+
+template <bool kUniform, bool kUpdate>
+void evaluate_batch(PairBatch& b, const PairConstants& pc, bool torsion, double dt) {
+  if (torsion)
+    pair_contacts<kUniform, kUpdate, true>(b, pc, dt);
+  else
+    pair_contacts<kUniform, kUpdate, false>(b, pc, dt);
+}
+void evaluate_batch(PairBatch& b, const PairConstants* uniform, bool torsion, bool update, double dt) {
+  static const PairConstants kPerLane{};  // unused by the mixed-species kernel
+  if (uniform) {
+    if (update)
+      evaluate_batch<true, true>(b, *uniform, torsion, dt);
+    else
+      evaluate_batch<true, false>(b, *uniform, torsion, dt);
+  } else if (update) {
+    evaluate_batch<false, true>(b, kPerLane, torsion, dt);
+  } else {
+    evaluate_batch<false, false>(b, kPerLane, torsion, dt);
+  }
+}
+
 void keep_worse(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d, WorstOverlap& w) {
   if (s.id[i] > s.id[j]) std::swap(i, j);  // canonical orientation: the same bits on every rank count
   const double gap = (s.x[i] - partner_position(s, i, j, d)).norm() - s.radius[i] - s.radius[j];
@@ -93,14 +159,100 @@ template <class Sink>
 void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
                          double dt, bool update, ForcePassStats& st, Sink& sink) {
   const HistoryMode mode = mt.interaction().history;
-  // Pass 1 (branch-free): compress the entries that may touch. About 2/3 of the Verlet entries are apart;
-  // testing them inside the kernel loop costs a mispredicted branch each.
+  const std::uint32_t pass = ++nl.pass;
+  const PairConstants* uniform = uniform_constants(mt);
+  const bool torsion = mt.interaction().torsion;
   const std::size_t rows = nl.row_particle.size();
+  // Candidates waiting for their batches: the scan runs ahead by about kPendingCandidates (tight loops,
+  // and the partners just scanned still in L2), plus one row.
+  constexpr std::size_t kPendingCandidates = 2048;
+  std::size_t longest_row = 0;
+  for (std::size_t r = 0; r < rows; ++r)
+    longest_row = std::max<std::size_t>(longest_row, nl.row_start[r + 1] - nl.row_start[r]);
   std::vector<std::uint32_t>& cand = nl.scratch_entry;
   std::vector<std::int32_t>& cand_row = nl.scratch_row;
-  cand.resize(nl.pairs());
-  cand_row.resize(nl.pairs());
+  cand.resize(longest_row + kPendingCandidates);
+  cand_row.resize(longest_row + kPendingCandidates);
+  PairBatch batch;
+  std::int32_t lane_i[kPairBatch], lane_j[kPairBatch];
+  std::uint32_t lane_k[kPairBatch], lane_slot[kPairBatch];
+  bool lane_stale[kPairBatch];
+  // The contacts cand[c0, c0 + lanes), in list order: gather each pair's state into the lanes, evaluate the
+  // law on all lanes at once (SIMD), then add the forces in list order, so every particle still sums its
+  // contributions in partner-key order.
+  auto run_batch = [&](std::size_t c0, int lanes) {
+    for (int l = 0; l < lanes; ++l) {
+      const std::uint32_t k = cand[c0 + l];
+      const std::int32_t a = cand_row[c0 + l];
+      const std::uint32_t e = nl.partner[k];
+      const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
+      const bool swap = e & NeighborList::kLowerId;
+      const std::size_t i = swap ? b : a, j = swap ? a : b;
+      const std::uint32_t sl = nl.slot[k];
+      bool stale = false;
+      if (sl != NeighborList::kNoSlot) {
+        ContactHistory& h = nl.histories[sl];
+        if (nl.touched_pass[sl] + 1 != pass) {  // not touching at the previous pass
+          stale = !h.empty();
+          if (mode == HistoryMode::kContact) h.clear();  // the kernel reads h only if the pair touches now
+        }
+        batch.xi0[l] = h.xi[0], batch.xi1[l] = h.xi[1], batch.xi2[l] = h.xi[2];
+        batch.mh0[l] = h.Mh[0], batch.mh1[l] = h.Mh[1], batch.mh2[l] = h.Mh[2];
+      } else {
+        batch.xi0[l] = batch.xi1[l] = batch.xi2[l] = batch.mh0[l] = batch.mh1[l] = batch.mh2[l] = 0.0;
+      }
+      gather_pair(s, i, j, d, batch, l);
+      if (!uniform) batch.set_constants(l, mt.pair(s.species[i], s.species[j]));
+      lane_i[l] = static_cast<std::int32_t>(i);
+      lane_j[l] = static_cast<std::int32_t>(j);
+      lane_k[l] = k;
+      lane_slot[l] = sl;
+      lane_stale[l] = stale;
+    }
+    if (lanes < kPairBatch) batch.pad(lanes);
+    evaluate_batch(batch, uniform, torsion, update, dt);
+    for (int l = 0; l < lanes; ++l) {
+      if (!batch.touch[l]) continue;
+      const std::size_t i = lane_i[l], j = lane_j[l];
+      // Counted once over all copies of a contact: by the copy whose lower-id grain is owned here.
+      const std::size_t owned_lo = i < s.n_owned();
+      st.stale_springs += lane_stale[l] & owned_lo;
+      std::uint32_t sl = lane_slot[l];
+      if (sl == NeighborList::kNoSlot) {
+        nl.slot[lane_k[l]] = sl = nl.new_slot(lane_history(batch, l));
+      } else if (update) {
+        nl.histories[sl] = lane_history(batch, l);
+      }
+      nl.touched_pass[sl] = pass;
+      const Vec3 f(batch.fx[l], batch.fy[l], batch.fz[l]);
+      s.f[i] += f;
+      s.f[j] -= f;
+      s.t[i] += Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
+      s.t[j] += Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]);
+      st.contacts += owned_lo;
+      if constexpr (Sink::kRecords)
+        sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), f,
+                  Vec3(batch.dx[l], batch.dy[l], batch.dz[l]), batch.normal_force[l], batch.overlap[l]});
+    }
+  };
+  // Runs the full batches of the pending candidates (all of them with `last`) and keeps the rest in front.
   std::size_t nc = 0;
+  auto drain = [&](bool last) {
+    std::size_t c0 = 0;
+    for (; c0 + kPairBatch <= nc; c0 += kPairBatch) run_batch(c0, kPairBatch);
+    if (last && c0 < nc) {
+      run_batch(c0, static_cast<int>(nc - c0));
+      c0 = nc;
+    }
+    for (std::size_t q = c0; q < nc; ++q) {
+      cand[q - c0] = cand[q];
+      cand_row[q - c0] = cand_row[q];
+    }
+    nc -= c0;
+  };
+  // The scan (branch-free) keeps the entries that may touch: about 2/3 of the Verlet entries are apart, and
+  // testing them inside the kernel would cost a mispredicted branch each. Batches run as soon as they fill,
+  // while the partners just scanned are still in cache.
   for (std::size_t r = 0; r < rows; ++r) {
     const std::int32_t a = nl.row_particle[r];
     const Vec3 xa = s.x[a];
@@ -116,45 +268,9 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       cand_row[nc] = a;
       nc += maybe;
     }
+    if (nc >= kPendingCandidates) drain(false);
   }
-  // Pass 2: the contacts, in list order, so every particle still sums its contributions in partner-key order.
-  ContactOutput out;
-  const std::uint32_t pass = ++nl.pass;
-  for (std::size_t c = 0; c < nc; ++c) {
-    const std::uint32_t k = cand[c];
-    const std::int32_t a = cand_row[c];
-    const std::uint32_t e = nl.partner[k];
-    const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
-    const bool swap = e & NeighborList::kLowerId;
-    const std::size_t i = swap ? b : a, j = swap ? a : b;
-    std::uint32_t sl = nl.slot[k];
-    ContactHistory fresh;
-    ContactHistory* h = &fresh;
-    bool stale = false;
-    if (sl != NeighborList::kNoSlot) {
-      h = &nl.histories[sl];
-      if (nl.touched_pass[sl] + 1 != pass) {  // not touching at the previous pass
-        stale = !h->empty();
-        if (mode == HistoryMode::kContact) h->clear();  // the kernel reads h only if the pair touches now
-      }
-    }
-    const bool touch = canonical_contact(s, i, j, d, mt, dt, update, *h, out);
-    if (touch) {
-      // Counted once over all copies of a contact: by the copy whose lower-id grain is owned here.
-      const std::size_t owned_lo = i < s.n_owned();
-      st.stale_springs += stale & owned_lo;
-      if (sl == NeighborList::kNoSlot) nl.slot[k] = sl = nl.new_slot(fresh);
-      nl.touched_pass[sl] = pass;
-      s.f[i] += out.force_i;
-      s.f[j] -= out.force_i;
-      s.t[i] += out.torque_i;
-      s.t[j] += out.torque_j;
-      st.contacts += owned_lo;
-      if constexpr (Sink::kRecords)
-        sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
-                  branch_of(s, i, j, d), out.normal_force, out.overlap});
-    }
-  }
+  drain(true);
 }
 template void compute_pair_forces(ParticleStore&, NeighborList&, const Domain&, const MaterialTable&, double,
                                   bool, ForcePassStats&, NoContacts&);
