@@ -61,8 +61,8 @@ struct PairBatch {
 
 // All lanes of b. kUniform: every lane has the constants pc (one species, or all pairs alike), else each
 // lane's own. kUpdate: the step's pass (springs advance and are stored); false is LIGGGHTS' setup pass.
-// kTorsion: twisting resisted ([interaction] torsion). Lanes that do not touch get touch = 0 and leave
-// their history as it was; their other outputs are meaningless.
+// kTorsion: twisting resisted ([interaction] torsion). Lanes that do not touch get touch = 0; all their other
+// outputs, the history included, are meaningless (the caller keeps that pair's history as it was).
 template <bool kUniform, bool kUpdate, bool kTorsion>
 inline void pair_contacts(PairBatch& b, const PairConstants& pc, double dt) {
 #pragma GCC ivdep
@@ -110,9 +110,12 @@ inline void pair_contacts(PairBatch& b, const PairConstants& pc, double dt) {
     const double gt = gn * shear_ratio;
     const double kt = 8.0 * G * sq;
     const double Fn = kn * delta - gn * vn;
-    const double Fcoh = k_c != 0.0 ? k_c * (M_PI / 4.0) *
-                                         ((r - Rs) * (r + Ri - Rj) * (r - Ri + Rj) * (r + Rs)) * (rinv * rinv)
-                                   : 0.0;
+    // Every arm of a select is computed on all lanes first: SSE2 has no masked arithmetic, and GCC will not
+    // speculate floating-point operations out of a branch (they could trap), which would keep the loop
+    // scalar.
+    const double lens =
+        k_c * (M_PI / 4.0) * ((r - Rs) * (r + Ri - Rj) * (r - Ri + Rj) * (r + Rs)) * (rinv * rinv);
+    const double Fcoh = k_c != 0.0 ? lens : 0.0;
 
     // Tangential history with the Coulomb cap (detail::tangential_rolling).
     const double absFn = std::fabs(Fn);
@@ -133,13 +136,15 @@ inline void pair_contacts(PairBatch& b, const PairConstants& pc, double dt) {
     const bool slide = shear2 > cap * cap;
     const double ratio = cap / std::sqrt(shear2);
     const double fs0 = ft0 * ratio, fs1 = ft1 * ratio, fs2 = ft2 * ratio;
-    const double Ft0 = slide ? fs0 : ft0 - gt * vt0;
-    const double Ft1 = slide ? fs1 : ft1 - gt * vt1;
-    const double Ft2 = slide ? fs2 : ft2 - gt * vt2;
+    const double fd0 = ft0 - gt * vt0, fd1 = ft1 - gt * vt1, fd2 = ft2 - gt * vt2;
+    const double Ft0 = slide ? fs0 : fd0;
+    const double Ft1 = slide ? fs1 : fd1;
+    const double Ft2 = slide ? fs2 : fd2;
     if constexpr (kUpdate) {  // the slid spring is stored; no dashpot while sliding
-      x0 = slide ? -fs0 / kt : x0;
-      x1 = slide ? -fs1 / kt : x1;
-      x2 = slide ? -fs2 / kt : x2;
+      const double xs0 = -fs0 / kt, xs1 = -fs1 / kt, xs2 = -fs2 / kt;
+      x0 = slide ? xs0 : x0;
+      x1 = slide ? xs1 : x1;
+      x2 = slide ? xs2 : x2;
     }
 
     // EPSD rolling resistance.
@@ -159,9 +164,11 @@ inline void pair_contacts(PairBatch& b, const PairConstants& pc, double dt) {
     const double factor = mmax / std::sqrt(mag2);
     const double cr = eta_r * 2.0 * std::sqrt(I_r * kr);
     // Full mobilisation: capped, no damping; else the spring plus the viscous part.
-    const double Mo0 = rcap ? M0 * factor : M0 + cr * dw0;
-    const double Mo1 = rcap ? M1 * factor : M1 + cr * dw1;
-    const double Mo2 = rcap ? M2 * factor : M2 + cr * dw2;
+    const double Mc0 = M0 * factor, Mc1 = M1 * factor, Mc2 = M2 * factor;
+    const double Md0 = M0 + cr * dw0, Md1 = M1 + cr * dw1, Md2 = M2 + cr * dw2;
+    const double Mo0 = rcap ? Mc0 : Md0;
+    const double Mo1 = rcap ? Mc1 : Md1;
+    const double Mo2 = rcap ? Mc2 : Md2;
 
     // Force on i and the torques (detail::assemble).
     const double nf0 = n1 * Ft2 - n2 * Ft1, nf1 = n2 * Ft0 - n0 * Ft2, nf2 = n0 * Ft1 - n1 * Ft0;
@@ -178,13 +185,13 @@ inline void pair_contacts(PairBatch& b, const PairConstants& pc, double dt) {
     b.normal_force[l] = Fn;
     b.overlap[l] = delta;
     b.touch[l] = touch;
-    if constexpr (kUpdate) {  // a lane that does not touch keeps its history
-      b.xi0[l] = touch ? x0 : b.xi0[l];
-      b.xi1[l] = touch ? x1 : b.xi1[l];
-      b.xi2[l] = touch ? x2 : b.xi2[l];
-      b.mh0[l] = touch ? (rcap ? Mo0 : M0) : b.mh0[l];
-      b.mh1[l] = touch ? (rcap ? Mo1 : M1) : b.mh1[l];
-      b.mh2[l] = touch ? (rcap ? Mo2 : M2) : b.mh2[l];
+    if constexpr (kUpdate) {  // written on every lane: a conditional store would keep SSE2 builds scalar
+      b.xi0[l] = x0;
+      b.xi1[l] = x1;
+      b.xi2[l] = x2;
+      b.mh0[l] = rcap ? Mo0 : M0;
+      b.mh1[l] = rcap ? Mo1 : M1;
+      b.mh2[l] = rcap ? Mo2 : M2;
     }
   }
 }

@@ -86,10 +86,10 @@ void check(const std::vector<PairConstants>& materials, std::uint64_t seed, int*
       const bool touch = pair_contact_state(L.d, L.v, L.wi, L.Ri, L.mi, L.fi, Vec3::Zero(), Vec3::Zero(),
                                             L.wj, L.Rj, L.mj, L.fj, L.pc, kTorsion, dt, h, out, kUpdate);
       ASSERT_EQ(b.touch[l] != 0, touch) << "lane " << l;
+      if (!touch) continue;  // the caller keeps the history of a pair that does not touch
       const Vec3 xi(b.xi0[l], b.xi1[l], b.xi2[l]), Mh(b.mh0[l], b.mh1[l], b.mh2[l]);
       expect_close(xi, h.xi, "xi", l);
       expect_close(Mh, h.Mh, "Mh", l);
-      if (!touch) continue;
       ++*touching;
       expect_close(Vec3(b.fx[l], b.fy[l], b.fz[l]), out.force_i, "force_i", l);
       expect_close(Vec3(b.tix[l], b.tiy[l], b.tiz[l]), out.torque_i, "torque_i", l);
