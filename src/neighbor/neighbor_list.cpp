@@ -75,8 +75,8 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   // Half stencil in ascending linear index: own cell (later entries only), then 13 cells after it.
   row_particle.assign(binned.begin(), binned.end());
   row_start.assign(nb + 1, 0);
-  partner.clear();
-  partner.reserve(nb * 7);
+  partner.assign(nb * 7, 0);  // grown on demand; cut to the entries found below
+  std::size_t np = 0;
   const int D1 = g.dims[1], D2 = g.dims[2];
   for (int cx = 0; cx < g.dims[0]; ++cx)
     for (int cy = 0; cy < D1; ++cy)
@@ -101,21 +101,28 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
           for (int q = p; q > 0 && ncell[q] < ncell[q - 1]; --q) std::swap(ncell[q], ncell[q - 1]);
         for (std::int32_t r = cell_start[c0]; r < cell_start[c0 + 1]; ++r) {
           const Binned& A = bp[r];
+          // Branch-free: every candidate is written, and the end advances only for a kept one (about half
+          // the candidates are out of range, and a branch on it mispredicts).
+          std::size_t candidates = cell_start[c0 + 1] - (r + 1);
+          for (int k = 0; k < m; ++k) candidates += cell_start[ncell[k] + 1] - cell_start[ncell[k]];
+          if (np + candidates > partner.size()) partner.resize(std::max(2 * partner.size(), np + candidates));
+          std::uint32_t* const out = partner.data();
           auto scan = [&](std::int32_t q0, std::int32_t q1) {
             for (std::int32_t q = q0; q < q1; ++q) {
               const Binned& B = bp[q];
-              if (!A.owned && !B.owned) continue;
-              if (A.frozen && B.frozen) continue;
               const double cut = A.r + B.r + skin;
-              if ((A.x - B.x).squaredNorm() >= cut * cut) continue;
-              partner.push_back(static_cast<std::uint32_t>(binned[q]) | (B.id < A.id ? kLowerId : 0u));
+              const bool keep =
+                  (A.owned | B.owned) & !(A.frozen & B.frozen) & ((A.x - B.x).squaredNorm() < cut * cut);
+              out[np] = static_cast<std::uint32_t>(binned[q]) | (B.id < A.id ? kLowerId : 0u);
+              np += keep;
             }
           };
           scan(r + 1, cell_start[c0 + 1]);
           for (int k = 0; k < m; ++k) scan(cell_start[ncell[k]], cell_start[ncell[k] + 1]);
-          row_start[r + 1] = static_cast<std::int32_t>(partner.size());
+          row_start[r + 1] = static_cast<std::int32_t>(np);
         }
       }
+  partner.resize(np);
   // Carry histories over. The saved pairs of a particle with the lower id are one contiguous range of
   // `saved_` (sorted by key), so each entry needs a short scan instead of a search.
   slot.assign(partner.size(), kNoSlot);
@@ -124,11 +131,25 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   reserve_slots();
   if (!saved_.empty()) {
     std::vector<std::uint32_t> first(n), count(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto it = std::lower_bound(saved_.begin(), saved_.end(), s.id[i],
-                                       [](const auto& e, std::int64_t id) { return e.first.lo < id; });
-      first[i] = static_cast<std::uint32_t>(it - saved_.begin());
-      for (auto e = it; e != saved_.end() && e->first.lo == s.id[i]; ++e) ++count[i];
+    const std::int64_t id_min = saved_.front().first.lo, id_max = saved_.back().first.lo;
+    if (static_cast<std::uint64_t>(id_max - id_min) <= 8 * static_cast<std::uint64_t>(n) + 1024) {
+      // Ids dense enough for a table: one pass over `saved_` instead of a binary search per particle.
+      std::vector<std::uint32_t> at(static_cast<std::size_t>(id_max - id_min) + 2, 0);
+      for (const auto& e : saved_) ++at[static_cast<std::size_t>(e.first.lo - id_min) + 1];
+      for (std::size_t q = 1; q < at.size(); ++q) at[q] += at[q - 1];
+      for (std::size_t i = 0; i < n; ++i) {
+        if (s.id[i] < id_min || s.id[i] > id_max) continue;
+        const std::size_t q = static_cast<std::size_t>(s.id[i] - id_min);
+        first[i] = at[q];
+        count[i] = at[q + 1] - at[q];
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto it = std::lower_bound(saved_.begin(), saved_.end(), s.id[i],
+                                         [](const auto& e, std::int64_t id) { return e.first.lo < id; });
+        first[i] = static_cast<std::uint32_t>(it - saved_.begin());
+        for (auto e = it; e != saved_.end() && e->first.lo == s.id[i]; ++e) ++count[i];
+      }
     }
     const bool at_build = mode == HistoryMode::kLiggghts;
     for (std::size_t r = 0; r < binned.size(); ++r) {
