@@ -10,6 +10,13 @@ namespace sid {
 
 namespace {
 
+// The batched pair law pays where the compiler vectorises it: with AVX (blends, or AVX-512 masks).
+#if defined(__AVX__)
+constexpr bool kBatchedPairs = true;
+#else
+constexpr bool kBatchedPairs = false;
+#endif
+
 // x_j placed at its periodic image relative to i (the same arithmetic for every copy of the contact).
 SID_HOT_INLINE Vec3 partner_position(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d) {
   Vec3 xj = s.x[j];
@@ -235,13 +242,57 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
                   Vec3(batch.dx[l], batch.dy[l], batch.dz[l]), batch.normal_force[l], batch.overlap[l]});
     }
   };
+  // Without AVX the batch loop cannot be vectorised and its selects (both arms on every lane) make it slower
+  // than the scalar law: such builds (the portable preset) evaluate the candidates one by one, in the same
+  // order.
+  auto run_scalar = [&](std::size_t c0, int lanes) {
+    ContactOutput out;
+    for (int l = 0; l < lanes; ++l) {
+      const std::uint32_t k = cand[c0 + l];
+      const std::int32_t a = cand_row[c0 + l];
+      const std::uint32_t e = nl.partner[k];
+      const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
+      const bool swap = e & NeighborList::kLowerId;
+      const std::size_t i = swap ? b : a, j = swap ? a : b;
+      std::uint32_t sl = nl.slot[k];
+      ContactHistory fresh;
+      ContactHistory* h = &fresh;
+      bool stale = false;
+      if (sl != NeighborList::kNoSlot) {
+        h = &nl.histories[sl];
+        if (nl.touched_pass[sl] + 1 != pass) {  // not touching at the previous pass
+          stale = !h->empty();
+          if (mode == HistoryMode::kContact) h->clear();  // the kernel reads h only if the pair touches now
+        }
+      }
+      if (!canonical_contact(s, i, j, d, mt, dt, update, *h, out)) continue;
+      const std::size_t owned_lo = i < s.n_owned();
+      st.stale_springs += stale & owned_lo;
+      if (sl == NeighborList::kNoSlot) nl.slot[k] = sl = nl.new_slot(fresh);
+      nl.touched_pass[sl] = pass;
+      s.f[i] += out.force_i;
+      s.f[j] -= out.force_i;
+      s.t[i] += out.torque_i;
+      s.t[j] += out.torque_j;
+      st.contacts += owned_lo;
+      if constexpr (Sink::kRecords)
+        sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
+                  branch_of(s, i, j, d), out.normal_force, out.overlap});
+    }
+  };
+  auto run = [&](std::size_t c0, int lanes) {
+    if constexpr (kBatchedPairs)
+      run_batch(c0, lanes);
+    else
+      run_scalar(c0, lanes);
+  };
   // Runs the full batches of the pending candidates (all of them with `last`) and keeps the rest in front.
   std::size_t nc = 0;
   auto drain = [&](bool last) {
     std::size_t c0 = 0;
-    for (; c0 + kPairBatch <= nc; c0 += kPairBatch) run_batch(c0, kPairBatch);
+    for (; c0 + kPairBatch <= nc; c0 += kPairBatch) run(c0, kPairBatch);
     if (last && c0 < nc) {
-      run_batch(c0, static_cast<int>(nc - c0));
+      run(c0, static_cast<int>(nc - c0));
       c0 = nc;
     }
     for (std::size_t q = c0; q < nc; ++q) {
