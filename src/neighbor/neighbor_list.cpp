@@ -75,7 +75,8 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   // Half stencil in ascending linear index: own cell (later entries only), then 13 cells after it.
   row_particle.assign(binned.begin(), binned.end());
   row_start.assign(nb + 1, 0);
-  partner.assign(nb * 7, 0);  // grown on demand; cut to the entries found below
+  partner.clear();
+  partner.reserve(nb * 7);  // pages are touched only as rows fill them (memory per grain)
   std::size_t np = 0;
   const int D1 = g.dims[1], D2 = g.dims[2];
   for (int cx = 0; cx < g.dims[0]; ++cx)
@@ -105,7 +106,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
           // the candidates are out of range, and a branch on it mispredicts).
           std::size_t candidates = cell_start[c0 + 1] - (r + 1);
           for (int k = 0; k < m; ++k) candidates += cell_start[ncell[k] + 1] - cell_start[ncell[k]];
-          if (np + candidates > partner.size()) partner.resize(std::max(2 * partner.size(), np + candidates));
+          if (np + candidates > partner.size()) partner.resize(np + candidates);
           std::uint32_t* const out = partner.data();
           auto scan = [&](std::int32_t q0, std::int32_t q1) {
             for (std::int32_t q = q0; q < q1; ++q) {
