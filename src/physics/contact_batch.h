@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "core/material_table.h"
+#include "physics/contact_law.h"
 
 namespace sid {
 
@@ -86,14 +87,9 @@ inline void pair_contacts(PairBatch& b, const PairConstants& pc, double dt) {
     const double n0 = d0 * rinv, n1 = d1 * rinv, n2 = d2 * rinv;
     const double delta = Rs - r;
     const double ci = Ri - 0.5 * delta, cj = Rj - 0.5 * delta;
-    // R*, m* and the rolling inertia share one division (they are all harmonic means).
-    const double Ii = mi * Ri * Ri, Ij = mj * Rj * Rj;
-    const double ms = mi + mj, Is = Ii + Ij;
-    const double inv = 1.0 / (Rs * ms * Is);
-    const double R_eff = Ri * Rj * (ms * Is) * inv;
-    const double m_harm = mi * mj * (Rs * Is) * inv;
-    const double m_eff = b.frozen_i[l] != 0.0 ? mj : (b.frozen_j[l] != 0.0 ? mi : m_harm);
-    const double I_r = 1.4 * Ii * Ij * (Rs * ms) * inv;
+    const detail::HarmonicMeans hm = detail::harmonic_means(Ri, Rj, mi, mj, Rs);
+    const double R_eff = hm.R_eff, I_r = hm.I_r;
+    const double m_eff = b.frozen_i[l] != 0.0 ? mj : (b.frozen_j[l] != 0.0 ? mi : hm.m_harm);
     const double v0 = b.vx[l], v1 = b.vy[l], v2 = b.vz[l];
     const double vn = v0 * n0 + v1 * n1 + v2 * n2;
     const double wix = b.wix[l], wiy = b.wiy[l], wiz = b.wiz[l];

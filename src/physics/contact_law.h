@@ -121,6 +121,17 @@ SID_HOT_INLINE void tangential_rolling(const double* n, double Fn, double kt, do
   }
 }
 
+// R*, the harmonic mean mass and the rolling inertia share one division (they are all harmonic means).
+struct HarmonicMeans {
+  double R_eff, m_harm, I_r;
+};
+SID_HOT_INLINE HarmonicMeans harmonic_means(double Ri, double Rj, double mi, double mj, double Rs) {
+  const double Ii = mi * Ri * Ri, Ij = mj * Rj * Rj;
+  const double ms = mi + mj, Is = Ii + Ij;
+  const double inv = 1.0 / (Rs * ms * Is);
+  return {Ri * Rj * (ms * Is) * inv, mi * mj * (Rs * Is) * inv, 1.4 * Ii * Ij * (Rs * ms) * inv};
+}
+
 // Hertz normal model (2.2): secant stiffness, Mindlin tangential stiffness and damping, signed F_n.
 struct HertzNormal {
   double kn, kt, gt, Fn;
@@ -174,13 +185,9 @@ SID_HOT_INLINE bool pair_contact_state(const Vec3& xi, const Vec3& vi, const Vec
   const double n[3] = {d[0] * rinv, d[1] * rinv, d[2] * rinv};
   const double delta = Rs - r;
   const double ci = Ri - 0.5 * delta, cj = Rj - 0.5 * delta;
-  // R*, m* and the rolling inertia share one division (they are all harmonic means).
-  const double Ii = mi * Ri * Ri, Ij = mj * Rj * Rj;
-  const double ms = mi + mj, Is = Ii + Ij;
-  const double inv = 1.0 / (Rs * ms * Is);
-  const double R_eff = Ri * Rj * (ms * Is) * inv;
-  const double m_eff = fi ? mj : (fj ? mi : mi * mj * (Rs * Is) * inv);  // frozen partner: infinite mass
-  const double I_r = 1.4 * Ii * Ij * (Rs * ms) * inv;
+  const detail::HarmonicMeans hm = detail::harmonic_means(Ri, Rj, mi, mj, Rs);
+  const double R_eff = hm.R_eff, I_r = hm.I_r;
+  const double m_eff = fi ? mj : (fj ? mi : hm.m_harm);  // frozen partner: infinite mass
   const double vrel[3] = {vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]};
   const double vn = detail::dot3(vrel, n);
   const double wsum[3] = {ci * wi[0] + cj * wj[0], ci * wi[1] + cj * wj[1], ci * wi[2] + cj * wj[2]};

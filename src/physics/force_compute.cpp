@@ -69,6 +69,27 @@ SID_HOT_INLINE void for_each_mover_partner(const ParticleStore& s, const Neighbo
       }
 }
 
+// Entry k of row particle a as a contact: (i, j) with i the lower global id.
+SID_HOT_INLINE std::pair<std::size_t, std::size_t> oriented_pair(const NeighborList& nl, std::uint32_t k,
+                                                                 std::int32_t a) {
+  const std::uint32_t e = nl.partner[k];
+  const std::size_t b = e & ~NeighborList::kLowerId;
+  return (e & NeighborList::kLowerId) ? std::pair<std::size_t, std::size_t>{b, a}
+                                      : std::pair<std::size_t, std::size_t>{a, b};
+}
+
+// The history in slot sl for this pass. One not touching at the previous pass is `stale` when it still holds
+// springs; HistoryMode::kContact clears it (the kernel reads it only if the pair touches now).
+SID_HOT_INLINE ContactHistory& current_history(NeighborList& nl, std::uint32_t sl, std::uint32_t pass,
+                                               HistoryMode mode, bool& stale) {
+  ContactHistory& h = nl.histories[sl];
+  if (nl.touched_pass[sl] + 1 != pass) {
+    stale = !h.empty();
+    if (mode == HistoryMode::kContact) h.clear();
+  }
+  return h;
+}
+
 // Lane l of the batch: the state of pair (i, j), i the lower id, j at its image relative to i (the same
 // arithmetic for every copy of the contact, so every rank computes the same bits).
 SID_HOT_INLINE void gather_pair(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d,
@@ -190,19 +211,11 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
   auto run_batch = [&](std::size_t c0, int lanes) {
     for (int l = 0; l < lanes; ++l) {
       const std::uint32_t k = cand[c0 + l];
-      const std::int32_t a = cand_row[c0 + l];
-      const std::uint32_t e = nl.partner[k];
-      const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
-      const bool swap = e & NeighborList::kLowerId;
-      const std::size_t i = swap ? b : a, j = swap ? a : b;
+      const auto [i, j] = oriented_pair(nl, k, cand_row[c0 + l]);
       const std::uint32_t sl = nl.slot[k];
       bool stale = false;
       if (sl != NeighborList::kNoSlot) {
-        ContactHistory& h = nl.histories[sl];
-        if (nl.touched_pass[sl] + 1 != pass) {  // not touching at the previous pass
-          stale = !h.empty();
-          if (mode == HistoryMode::kContact) h.clear();  // the kernel reads h only if the pair touches now
-        }
+        const ContactHistory& h = current_history(nl, sl, pass, mode, stale);
         batch.xi0[l] = h.xi[0], batch.xi1[l] = h.xi[1], batch.xi2[l] = h.xi[2];
         batch.mh0[l] = h.Mh[0], batch.mh1[l] = h.Mh[1], batch.mh2[l] = h.Mh[2];
       } else {
@@ -249,22 +262,11 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     ContactOutput out;
     for (int l = 0; l < lanes; ++l) {
       const std::uint32_t k = cand[c0 + l];
-      const std::int32_t a = cand_row[c0 + l];
-      const std::uint32_t e = nl.partner[k];
-      const std::int32_t b = static_cast<std::int32_t>(e & ~NeighborList::kLowerId);
-      const bool swap = e & NeighborList::kLowerId;
-      const std::size_t i = swap ? b : a, j = swap ? a : b;
+      const auto [i, j] = oriented_pair(nl, k, cand_row[c0 + l]);
       std::uint32_t sl = nl.slot[k];
       ContactHistory fresh;
-      ContactHistory* h = &fresh;
       bool stale = false;
-      if (sl != NeighborList::kNoSlot) {
-        h = &nl.histories[sl];
-        if (nl.touched_pass[sl] + 1 != pass) {  // not touching at the previous pass
-          stale = !h->empty();
-          if (mode == HistoryMode::kContact) h->clear();  // the kernel reads h only if the pair touches now
-        }
-      }
+      ContactHistory* h = sl != NeighborList::kNoSlot ? &current_history(nl, sl, pass, mode, stale) : &fresh;
       if (!canonical_contact(s, i, j, d, mt, dt, update, *h, out)) continue;
       const std::size_t owned_lo = i < s.n_owned();
       st.stale_springs += stale & owned_lo;
