@@ -17,8 +17,8 @@ add_compile_options(-Wall -Wextra)
 # sqrt never sets errno then, so the batched contact kernel vectorises (results are the same: IEEE sqrt).
 add_compile_options(-fno-math-errno)
 # The batched kernel's selects need masked arithmetic (AVX-512) or speculated arithmetic (AVX2: allowed once
-# floating-point operations are not treated as trapping; sid never reads the FP exception flags). SSE2-only
-# builds (the portable preset) run the batch loop as scalar code.
+# floating-point operations are not treated as trapping; sid never reads the FP exception flags). Builds
+# without AVX (the portable preset) use the scalar law instead.
 set_source_files_properties(src/physics/force_compute.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 if(SID_NATIVE)
   add_compile_options(-march=native)

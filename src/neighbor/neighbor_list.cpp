@@ -78,6 +78,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   partner.clear();
   partner.reserve(nb * 7);  // pages are touched only as rows fill them (memory per grain)
   std::size_t np = 0;
+  longest_row = 0;
   const int D1 = g.dims[1], D2 = g.dims[2];
   for (int cx = 0; cx < g.dims[0]; ++cx)
     for (int cy = 0; cy < D1; ++cy)
@@ -121,6 +122,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
           scan(r + 1, cell_start[c0 + 1]);
           for (int k = 0; k < m; ++k) scan(cell_start[ncell[k]], cell_start[ncell[k] + 1]);
           row_start[r + 1] = static_cast<std::int32_t>(np);
+          longest_row = std::max<std::size_t>(longest_row, np - row_start[r]);
         }
       }
   partner.resize(np);

@@ -37,6 +37,7 @@ class NeighborList {
   // Second particle of each entry; the top bit is set when that partner has the lower global id, so the
   // force loop orients the canonical contact without loading ids.
   std::vector<std::uint32_t> partner;
+  std::size_t longest_row = 0;  // entries of the longest row (sizes the force pass's candidate window)
   static constexpr std::uint32_t kLowerId = 0x80000000u;
   std::int32_t partner_index(std::size_t k) const {
     return static_cast<std::int32_t>(partner[k] & ~kLowerId);

@@ -1,6 +1,7 @@
 #pragma once
 // The pair contact law of contact_law.h evaluated on a batch of pairs at once, laid out as arrays of lanes so
-// the compiler turns the lane loop into SIMD code (8 pairs per AVX-512 instruction). The arithmetic per lane
+// the compiler turns the lane loop into SIMD code (8 pairs per AVX-512 instruction, 4 with AVX2; builds
+// without AVX use the scalar law instead, see force_compute.cpp). The arithmetic per lane
 // is pair_contact_state's, with its branches turned into selects; tests/unit/test_contact_batch.cpp checks
 // the two against each other on touching, sliding, rolling-capped, frozen and separated pairs.
 #include <cmath>
@@ -106,9 +107,8 @@ inline void pair_contacts(PairBatch& b, const PairConstants& pc, double dt) {
     const double gt = gn * shear_ratio;
     const double kt = 8.0 * G * sq;
     const double Fn = kn * delta - gn * vn;
-    // Every arm of a select is computed on all lanes first: SSE2 has no masked arithmetic, and GCC will not
-    // speculate floating-point operations out of a branch (they could trap), which would keep the loop
-    // scalar.
+    // Every arm of a select is computed on all lanes first: AVX2 has no masked arithmetic, and GCC would
+    // otherwise keep floating-point operations inside a branch and leave the loop scalar.
     const double lens =
         k_c * (M_PI / 4.0) * ((r - Rs) * (r + Ri - Rj) * (r - Ri + Rj) * (r + Rs)) * (rinv * rinv);
     const double Fcoh = k_c != 0.0 ? lens : 0.0;
@@ -181,7 +181,7 @@ inline void pair_contacts(PairBatch& b, const PairConstants& pc, double dt) {
     b.normal_force[l] = Fn;
     b.overlap[l] = delta;
     b.touch[l] = touch;
-    if constexpr (kUpdate) {  // written on every lane: a conditional store would keep SSE2 builds scalar
+    if constexpr (kUpdate) {  // written on every lane: a conditional store would keep AVX2 builds scalar
       b.xi0[l] = x0;
       b.xi1[l] = x1;
       b.xi2[l] = x2;

@@ -194,13 +194,10 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
   // Candidates waiting for their batches: the scan runs ahead by about kPendingCandidates (tight loops,
   // and the partners just scanned still in L2), plus one row.
   constexpr std::size_t kPendingCandidates = 2048;
-  std::size_t longest_row = 0;
-  for (std::size_t r = 0; r < rows; ++r)
-    longest_row = std::max<std::size_t>(longest_row, nl.row_start[r + 1] - nl.row_start[r]);
   std::vector<std::uint32_t>& cand = nl.scratch_entry;
   std::vector<std::int32_t>& cand_row = nl.scratch_row;
-  cand.resize(longest_row + kPendingCandidates);
-  cand_row.resize(longest_row + kPendingCandidates);
+  cand.resize(nl.longest_row + kPendingCandidates);
+  cand_row.resize(nl.longest_row + kPendingCandidates);
   PairBatch batch;
   std::int32_t lane_i[kPairBatch], lane_j[kPairBatch];
   std::uint32_t lane_k[kPairBatch], lane_slot[kPairBatch];
