@@ -26,11 +26,12 @@ void Simulation::visit_pair_histories(const PairVisitor& visit) const {
   for (std::size_t r = 0; r + 1 < nl.row_start.size(); ++r) {
     const std::int32_t a = nl.row_particle[r];
     for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
-      if (nl.slot[k] == NeighborList::kNoSlot) continue;
+      const std::uint32_t sl = nl.entries[k].slot;
+      if (sl == NeighborList::kNoSlot) continue;
       const std::int32_t b = nl.partner_index(k);
       const std::int32_t lo = s.id[a] < s.id[b] ? a : b;
       if (static_cast<std::size_t>(lo) >= n) continue;
-      visit(PairRecord{nl.key(s, r, k), nl.histories[nl.slot[k]], nl.touched_pass[nl.slot[k]] == nl.pass});
+      visit(PairRecord{nl.key(s, r, k), nl.histories[sl], nl.touched_pass[sl] == nl.pass});
     }
   }
 }

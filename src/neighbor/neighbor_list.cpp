@@ -19,9 +19,11 @@ void NeighborList::save_histories(const ParticleStore& s, HistoryMode mode) {
   const bool any_slot = mode == HistoryMode::kLiggghts;
   for (std::size_t r = 0; r + 1 < row_start.size(); ++r) {
     const std::int32_t a = row_particle[r];
-    for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k)
-      if (slot[k] != kNoSlot && (any_slot || touched_pass[slot[k]] == pass) && !histories[slot[k]].empty())
-        saved_.emplace_back(key_of(s, a, partner_index(k)), histories[slot[k]]);
+    for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k) {
+      const std::uint32_t sl = entries[k].slot;
+      if (sl != kNoSlot && (any_slot || touched_pass[sl] == pass) && !histories[sl].empty())
+        saved_.emplace_back(key_of(s, a, partner_index(k)), histories[sl]);
+    }
   }
   // A pair seen through a periodic image is listed twice (once per owned side): keep one copy.
   std::sort(saved_.begin(), saved_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
@@ -75,8 +77,8 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   // Half stencil in ascending linear index: own cell (later entries only), then 13 cells after it.
   row_particle.assign(binned.begin(), binned.end());
   row_start.assign(nb + 1, 0);
-  partner.clear();
-  partner.reserve(nb * 7);  // pages are touched only as rows fill them (memory per grain)
+  entries.clear();
+  entries.reserve(nb * 7);  // pages are touched only as rows fill them (memory per grain)
   std::size_t np = 0;
   longest_row = 0;
   const int D1 = g.dims[1], D2 = g.dims[2];
@@ -107,15 +109,15 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
           // the candidates are out of range, and a branch on it mispredicts).
           std::size_t candidates = cell_start[c0 + 1] - (r + 1);
           for (int k = 0; k < m; ++k) candidates += cell_start[ncell[k] + 1] - cell_start[ncell[k]];
-          if (np + candidates > partner.size()) partner.resize(np + candidates);
-          std::uint32_t* const out = partner.data();
+          if (np + candidates > entries.size()) entries.resize(np + candidates);
+          Entry* const out = entries.data();
           auto scan = [&](std::int32_t q0, std::int32_t q1) {
             for (std::int32_t q = q0; q < q1; ++q) {
               const Binned& B = bp[q];
               const double cut = A.r + B.r + skin;
               const bool keep =
                   (A.owned | B.owned) & !(A.frozen & B.frozen) & ((A.x - B.x).squaredNorm() < cut * cut);
-              out[np] = static_cast<std::uint32_t>(binned[q]) | (B.id < A.id ? kLowerId : 0u);
+              out[np] = {static_cast<std::uint32_t>(binned[q]) | (B.id < A.id ? kLowerId : 0u), kNoSlot};
               np += keep;
             }
           };
@@ -125,10 +127,9 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
           longest_row = std::max<std::size_t>(longest_row, np - row_start[r]);
         }
       }
-  partner.resize(np);
+  entries.resize(np);
   // Carry histories over. The saved pairs of a particle with the lower id are one contiguous range of
   // `saved_` (sorted by key), so each entry needs a short scan instead of a search.
-  slot.assign(partner.size(), kNoSlot);
   histories.clear();
   touched_pass.clear();
   reserve_slots();
@@ -169,8 +170,8 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
         const std::int64_t hi_id = s.id[a_lo ? b : a];
         for (std::uint32_t e = first[lo]; e < first[lo] + count[lo]; ++e)
           if (saved_[e].first.hi == hi_id) {
-            slot[k] = new_slot(saved_[e].second);
-            touched_pass[slot[k]] = pass;
+            entries[k].slot = new_slot(saved_[e].second);
+            touched_pass[entries[k].slot] = pass;
             break;
           }
       }

@@ -34,18 +34,23 @@ class NeighborList {
   // Rows and entries.
   std::vector<std::int32_t> row_particle;  // particle of each row
   std::vector<std::int32_t> row_start;     // CSR offsets, rows + 1
-  // Second particle of each entry; the top bit is set when that partner has the lower global id, so the
-  // force loop orients the canonical contact without loading ids.
-  std::vector<std::uint32_t> partner;
+  // One entry per listed pair: its second particle and its history slot side by side, so the force pass's
+  // scan of the partners also brings the slots of the pairs it keeps into cache.
+  struct Entry {
+    // The top bit is set when the partner has the lower global id, so the force loop orients the canonical
+    // contact without loading ids.
+    std::uint32_t partner;
+    std::uint32_t slot;  // index into histories, or kNoSlot
+  };
+  std::vector<Entry> entries;
   std::size_t longest_row = 0;  // entries of the longest row (sizes the force pass's candidate window)
   static constexpr std::uint32_t kLowerId = 0x80000000u;
   std::int32_t partner_index(std::size_t k) const {
-    return static_cast<std::int32_t>(partner[k] & ~kLowerId);
+    return static_cast<std::int32_t>(entries[k].partner & ~kLowerId);
   }
   // Contact history lives in compact slots: only pairs that have touched since the last build own one, so
   // the per-entry cost is 8 bytes instead of 56 (the 100k-particle bed no longer spills out of L3).
   static constexpr std::uint32_t kNoSlot = 0xffffffffu;
-  std::vector<std::uint32_t> slot;        // per entry: index into histories, or kNoSlot
   std::vector<ContactHistory> histories;  // oriented from the lower to the higher global id
   // Per slot: number of the last force pass in which the pair touched (a rebuild that carries a history
   // counts as that pass), so separation needs no per-step clearing. HistoryMode::kContact treats a slot
@@ -54,8 +59,8 @@ class NeighborList {
   std::uint32_t pass = 1;  // incremented by every force pass
   // A slot per entry, reserved at build: the force loop never reallocates; unused pages stay untouched.
   void reserve_slots() {
-    histories.reserve(partner.size());
-    touched_pass.reserve(partner.size());
+    histories.reserve(entries.size());
+    touched_pass.reserve(entries.size());
   }
   // A bump into the reserved slots.
   std::uint32_t new_slot(const ContactHistory& h) {
@@ -80,7 +85,7 @@ class NeighborList {
   void save_histories(const ParticleStore& s, HistoryMode mode);
   // The saved histories between save_histories() and build() (migration adds those of arriving particles).
   std::vector<std::pair<PairKey, ContactHistory>>& saved() { return saved_; }
-  std::size_t pairs() const { return partner.size(); }
+  std::size_t pairs() const { return entries.size(); }
   // Identity of entry k of row r.
   PairKey key(const ParticleStore& s, std::size_t r, std::size_t k) const;
   // Restart: gives every entry whose key `find` knows that history; `touched` marks it as touching at the
@@ -92,8 +97,8 @@ class NeighborList {
         bool touched = false;
         ContactHistory h;
         if (!find(key(s, r, k), h, touched)) continue;
-        slot[k] = new_slot(h);
-        touched_pass[slot[k]] = touched ? pass : 0;
+        entries[k].slot = new_slot(h);
+        touched_pass[entries[k].slot] = touched ? pass : 0;
       }
   }
   // Work arrays of the force loop (kept to avoid reallocation every step).

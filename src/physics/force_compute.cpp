@@ -72,7 +72,7 @@ SID_HOT_INLINE void for_each_mover_partner(const ParticleStore& s, const Neighbo
 // Entry k of row particle a as a contact: (i, j) with i the lower global id.
 SID_HOT_INLINE std::pair<std::size_t, std::size_t> oriented_pair(const NeighborList& nl, std::uint32_t k,
                                                                  std::int32_t a) {
-  const std::uint32_t e = nl.partner[k];
+  const std::uint32_t e = nl.entries[k].partner;
   const std::size_t b = e & ~NeighborList::kLowerId;
   return (e & NeighborList::kLowerId) ? std::pair<std::size_t, std::size_t>{b, a}
                                       : std::pair<std::size_t, std::size_t>{a, b};
@@ -209,7 +209,7 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     for (int l = 0; l < lanes; ++l) {
       const std::uint32_t k = cand[c0 + l];
       const auto [i, j] = oriented_pair(nl, k, cand_row[c0 + l]);
-      const std::uint32_t sl = nl.slot[k];
+      const std::uint32_t sl = nl.entries[k].slot;
       bool stale = false;
       if (sl != NeighborList::kNoSlot) {
         const ContactHistory& h = current_history(nl, sl, pass, mode, stale);
@@ -236,7 +236,7 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       st.stale_springs += lane_stale[l] & owned_lo;
       std::uint32_t sl = lane_slot[l];
       if (sl == NeighborList::kNoSlot) {
-        nl.slot[lane_k[l]] = sl = nl.new_slot(lane_history(batch, l));
+        nl.entries[lane_k[l]].slot = sl = nl.new_slot(lane_history(batch, l));
       } else if (update) {
         nl.histories[sl] = lane_history(batch, l);
       }
@@ -260,14 +260,14 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     for (int l = 0; l < lanes; ++l) {
       const std::uint32_t k = cand[c0 + l];
       const auto [i, j] = oriented_pair(nl, k, cand_row[c0 + l]);
-      std::uint32_t sl = nl.slot[k];
+      std::uint32_t sl = nl.entries[k].slot;
       ContactHistory fresh;
       bool stale = false;
       ContactHistory* h = sl != NeighborList::kNoSlot ? &current_history(nl, sl, pass, mode, stale) : &fresh;
       if (!canonical_contact(s, i, j, d, mt, dt, update, *h, out)) continue;
       const std::size_t owned_lo = i < s.n_owned();
       st.stale_springs += stale & owned_lo;
-      if (sl == NeighborList::kNoSlot) nl.slot[k] = sl = nl.new_slot(fresh);
+      if (sl == NeighborList::kNoSlot) nl.entries[k].slot = sl = nl.new_slot(fresh);
       nl.touched_pass[sl] = pass;
       s.f[i] += out.force_i;
       s.f[j] -= out.force_i;
@@ -309,7 +309,7 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     const double ra = s.radius[a];
     const std::uint32_t ia = s.img[a].packed();
     for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
-      const std::int32_t b = static_cast<std::int32_t>(nl.partner[k] & ~NeighborList::kLowerId);
+      const std::int32_t b = static_cast<std::int32_t>(nl.entries[k].partner & ~NeighborList::kLowerId);
       const double rs = ra + s.radius[b];
       const double dx = xa[0] - s.x[b][0], dy = xa[1] - s.x[b][1], dz = xa[2] - s.x[b][2];
       // Image pairs are decided by the exact test in the kernel.
