@@ -48,8 +48,8 @@ class NeighborList {
   std::int32_t partner_index(std::size_t k) const {
     return static_cast<std::int32_t>(entries[k].partner & ~kLowerId);
   }
-  // Contact history lives in compact slots: only pairs that have touched since the last build own one, so
-  // the per-entry cost is 8 bytes instead of 56 (the 100k-particle bed no longer spills out of L3).
+  // Contact history lives in compact slots: only pairs that have touched since the last build own one, so an
+  // entry holds a 4-byte slot instead of a 48-byte history (the 100k-particle bed no longer spills from L3).
   static constexpr std::uint32_t kNoSlot = 0xffffffffu;
   std::vector<ContactHistory> histories;  // oriented from the lower to the higher global id
   // Per slot: number of the last force pass in which the pair touched (a rebuild that carries a history

@@ -309,7 +309,7 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     const double ra = s.radius[a];
     const std::uint32_t ia = s.img[a].packed();
     for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
-      const std::int32_t b = static_cast<std::int32_t>(nl.entries[k].partner & ~NeighborList::kLowerId);
+      const std::int32_t b = nl.partner_index(k);
       const double rs = ra + s.radius[b];
       const double dx = xa[0] - s.x[b][0], dy = xa[1] - s.x[b][1], dz = xa[2] - s.x[b][2];
       // Image pairs are decided by the exact test in the kernel.
