@@ -90,6 +90,9 @@ void Simulation::resume_materials(MaterialTable mt) {
 
 void Simulation::set_timestep(double dt) {
   if (!(dt > 0)) throw std::invalid_argument("time step must be positive");
+  if (dt == settings_.dt) return;
+  c_.dt_time0 = c_.time;
+  c_.dt_step0 = c_.step;
   settings_.dt = dt;
 }
 
@@ -355,7 +358,7 @@ void Simulation::step() {
     store_.w[i] += dtir * store_.t[i];
   }
   ++c_.step;
-  c_.time = static_cast<double>(c_.step) * dt;  // no drift from repeated addition
+  c_.time = c_.dt_time0 + static_cast<double>(c_.step - c_.dt_step0) * dt;  // no drift from repeated sums
   lap(timers_, Phase::kKick, t);
   for (auto& hook : after_step_) hook(*this);
   lap(timers_, Phase::kAfterStep, t);

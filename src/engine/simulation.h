@@ -46,6 +46,10 @@ struct LostParticleError : std::runtime_error {
 struct StepCounters {
   std::uint64_t step = 0;
   double time = 0;
+  // time = dt_time0 + (step - dt_step0) dt: the time and step of the last time-step change (0, 0 if none),
+  // so a stage that changes dt keeps its clock and a run that never does keeps time = step dt exactly.
+  double dt_time0 = 0;
+  std::uint64_t dt_step0 = 0;
   std::uint64_t rebuilds = 0;
   std::uint64_t lost = 0;            // free/frozen particles removed (policy delete)
   std::uint64_t movers_removed = 0;  // kinematic movers that left through a bounded face

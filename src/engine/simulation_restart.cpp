@@ -125,6 +125,11 @@ void Simulation::restore(const RestartState& all) {
   // 5. Counters (rebuild() above counted one build too many).
   c_.step = all.step;
   c_.time = all.time;
+  // A checkpoint taken after a time-step change: the clock goes on from it (otherwise time = step dt,
+  // exactly).
+  const bool uniform = all.time == static_cast<double>(all.step) * settings_.dt;
+  c_.dt_time0 = uniform ? 0.0 : all.time;
+  c_.dt_step0 = uniform ? 0 : all.step;
   c_.rebuilds = all.rebuilds;
   // Per-rank counters: the checkpoint holds their totals, which rank 0 carries on (summaries sum the ranks).
   const bool first = ex_->rank() == 0;
