@@ -182,8 +182,9 @@ const std::vector<SchemaEntry>& config_schema() {
          "the fill (and a resettle's relax) ends, landed and damped, when sum |F_net| / sum m g is below "
          "this "
          "(at rest before the final material locks the bed)"},
-        {"prepare", "settle_damping_time", "float", "s", "0.01",
-         "settle stage: viscous damping F -= gamma v with gamma = m / this (largest grain; 0 = off)"},
+        {"prepare", "settle_damping_time", "float", "s", "H / c0(H)",
+         "once landed: viscous damping F -= gamma v with gamma = m / this (largest grain; 0 = off); default: "
+         "the bed height over the paper's sound speed at the floor (eq. 5)"},
         {"prepare", "max_steps", "integer", "steps", "400000", "limit per stage; reaching it is an error"},
         {"prepare", "floor_raft", "float", "m", "1.6 R",
          "grains with centres below floor + this are frozen: the rough floor of the piston runs"},

@@ -85,8 +85,9 @@ void print_banner(const RunConfig& cfg, const PreparePlan& plan, const FillLatti
               P.from.empty() ? (P.preset + " fill").c_str() : "resettle", d.length(0), d.length(1),
               plan.height, d.length(0) / base_r, d.length(1) / base_r, plan.height / base_r,
               static_cast<long long>(placed));
-  std::printf(", dt = %.3g s%s\n", plan.dt,
-              ranks > 1 ? (", " + std::to_string(ranks) + " ranks").c_str() : "");
+  std::printf(", dt = %.3g s", plan.dt);
+  if (plan.dt_rest != plan.dt) std::printf(" (%.3g s once landed)", plan.dt_rest);
+  std::printf("%s\n", ranks > 1 ? (", " + std::to_string(ranks) + " ranks").c_str() : "");
   if (P.from.empty())
     std::printf("sid prepare: fill: mu %.3g, mu_r %.3g, e %.3g, eta_r %.3g, %.3g m/s from a %.4g m column\n",
                 P.fill.friction, P.fill.rolling_friction, P.fill.restitution, P.fill.rolling_damping,

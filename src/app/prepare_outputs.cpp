@@ -230,6 +230,7 @@ void write_prepared_bed(const fs::path& dir, const RunConfig& cfg, const Prepare
   j["grains"] = n_final;
   j["ranks"] = cm.size();
   j["timestep_s"] = plan.dt;
+  j["timestep_rest_s"] = plan.dt_rest;  // fill rest, relax and settle
   j["bed_preset"] = rec.bed_preset;
   j["fill_recipe"] = rec.fill_recipe;
   j["fill_steps"] = rec.fill_steps;

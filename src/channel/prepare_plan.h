@@ -14,7 +14,8 @@ namespace sid {
 struct PreparePlan {
   double speed = 0;                // start speed of the fill column (m/s), scaled with R
   double gravity = 0;              // |g| (m/s^2)
-  double dt = 0;                   // time step (s)
+  double dt = 0;                   // time step of the falling fill (s)
+  double dt_rest = 0;              // time step once the bed has landed: fill rest, relax, settle (s)
   double height = 0;               // target bed height: the box height (m)
   double shave_z = 0;              // grains above it are removed after the fill (m)
   double gamma = 0;                // viscous damping of the settle stage (N s/m), LIGGGHTS fix viscous
@@ -29,8 +30,9 @@ struct PreparePlan {
   double r_max = 0;                // the bed's largest grain radius (m): measurement bins scale with it
 };
 
-// `dt_given` > 0 keeps that time step; otherwise 1.5 % of the shortest Hertz contact of both materials at the
-// fill's arrival speed (or the settling speed scale for a resettle). r_min / r_max: the bed's grain radii.
+// `dt_given` > 0 keeps that time step throughout; otherwise 1.5 % of the shortest Hertz contact of both
+// materials at the fill's arrival speed, and once landed at a tenth of it (or the settling speed scale for a
+// resettle, both stages). r_min / r_max: the bed's grain radii.
 PreparePlan plan_preparation(const PrepareSpec& P, const std::vector<Species>& species, const Domain& d,
                              double gravity, const MaterialTable& fill_mt, const MaterialTable& final_mt,
                              int wall_species, double r_min, double r_max, double dt_given);

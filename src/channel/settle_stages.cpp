@@ -66,6 +66,7 @@ bool FillStage::done(Simulation& sim) {
     // a shave at rest takes off the top unloads the layers below it, locking lateral stress near the surface.
     phase_ = kResting;
     sim.set_viscous(plan_.gamma);
+    sim.set_timestep(plan_.dt_rest);
     shave(sim, plan_.shave_z + 3.0 * plan_.r_max);
   } else if (phase_ == kResting && at_rest) {
     // At rest: shaved to the target height, then at rest again.
@@ -87,7 +88,9 @@ bool FillStage::done(Simulation& sim) {
 }
 
 void FillStage::resume(Simulation& sim) {
-  if (phase_ != kFalling) sim.set_viscous(plan_.gamma);
+  if (phase_ == kFalling) return;
+  sim.set_viscous(plan_.gamma);
+  sim.set_timestep(plan_.dt_rest);
 }
 
 void FillStage::shave(Simulation& sim, double z) {
@@ -109,11 +112,13 @@ void FillStage::leave(Simulation& sim) {
 void RelaxStage::enter(Simulation& sim) {
   sim.set_materials(relax_mt_);
   sim.set_viscous(plan_.gamma);
+  sim.set_timestep(plan_.dt_rest);
 }
 
 void RelaxStage::resume(Simulation& sim) {
   sim.resume_materials(relax_mt_);  // the checkpoint's forces are of this material
   sim.set_viscous(plan_.gamma);
+  sim.set_timestep(plan_.dt_rest);
 }
 
 double RelaxStage::steps_left(std::uint64_t in_block) const {
@@ -142,10 +147,12 @@ void RelaxStage::leave(Simulation& sim) {
 
 void SettleStage::enter(Simulation& sim) {
   sim.set_viscous(plan_.gamma);
+  sim.set_timestep(plan_.dt_rest);
 }
 
 void SettleStage::resume(Simulation& sim) {
   sim.set_viscous(plan_.gamma);
+  sim.set_timestep(plan_.dt_rest);
 }
 
 void SettleStage::leave(Simulation& sim) {
