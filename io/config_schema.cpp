@@ -183,7 +183,7 @@ const std::vector<SchemaEntry>& config_schema() {
          "this "
          "(at rest before the final material locks the bed)"},
         {"prepare", "settle_damping_time", "float", "s", "H / c0(H)",
-         "once landed: viscous damping F -= gamma v with gamma = m / this (largest grain; 0 = off); default: "
+         "once landed: viscous damping F -= gamma v with gamma = m / this (largest grain; 0 = off); unset: "
          "the bed height over the paper's sound speed at the floor (eq. 5)"},
         {"prepare", "max_steps", "integer", "steps", "400000", "limit per stage; reaching it is an error"},
         {"prepare", "floor_raft", "float", "m", "1.6 R",
