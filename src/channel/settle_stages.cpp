@@ -10,6 +10,14 @@
 
 namespace sid {
 
+namespace {
+// Every stage after the landing runs damped at the longer time step (docs/preparation.md).
+void rest_settings(Simulation& sim, const PreparePlan& plan) {
+  sim.set_viscous(plan.gamma);
+  sim.set_timestep(plan.dt_rest);
+}
+}  // namespace
+
 GlobalSettle global_settle(const Simulation& sim, Communicator& cm, double v_tol) {
   const SettleState st = settle_state(sim);
   GlobalSettle gs;
@@ -65,8 +73,7 @@ bool FillStage::done(Simulation& sim) {
     // now, 3 R_max above the target: the bed still sinks as it comes to rest (measured up to 2 R), and what
     // a shave at rest takes off the top unloads the layers below it, locking lateral stress near the surface.
     phase_ = kResting;
-    sim.set_viscous(plan_.gamma);
-    sim.set_timestep(plan_.dt_rest);
+    rest_settings(sim, plan_);
     shave(sim, plan_.shave_z + 3.0 * plan_.r_max);
   } else if (phase_ == kResting && at_rest) {
     // At rest: shaved to the target height, then at rest again.
@@ -89,8 +96,7 @@ bool FillStage::done(Simulation& sim) {
 
 void FillStage::resume(Simulation& sim) {
   if (phase_ == kFalling) return;
-  sim.set_viscous(plan_.gamma);
-  sim.set_timestep(plan_.dt_rest);
+  rest_settings(sim, plan_);
 }
 
 void FillStage::shave(Simulation& sim, double z) {
@@ -111,14 +117,12 @@ void FillStage::leave(Simulation& sim) {
 
 void RelaxStage::enter(Simulation& sim) {
   sim.set_materials(relax_mt_);
-  sim.set_viscous(plan_.gamma);
-  sim.set_timestep(plan_.dt_rest);
+  rest_settings(sim, plan_);
 }
 
 void RelaxStage::resume(Simulation& sim) {
   sim.resume_materials(relax_mt_);  // the checkpoint's forces are of this material
-  sim.set_viscous(plan_.gamma);
-  sim.set_timestep(plan_.dt_rest);
+  rest_settings(sim, plan_);
 }
 
 double RelaxStage::steps_left(std::uint64_t in_block) const {
@@ -146,13 +150,11 @@ void RelaxStage::leave(Simulation& sim) {
 }
 
 void SettleStage::enter(Simulation& sim) {
-  sim.set_viscous(plan_.gamma);
-  sim.set_timestep(plan_.dt_rest);
+  rest_settings(sim, plan_);
 }
 
 void SettleStage::resume(Simulation& sim) {
-  sim.set_viscous(plan_.gamma);
-  sim.set_timestep(plan_.dt_rest);
+  rest_settings(sim, plan_);
 }
 
 void SettleStage::leave(Simulation& sim) {

@@ -10,10 +10,14 @@ using namespace sid;
 
 namespace {
 
-Simulation falling_grain(double dt) {
+Simulation empty_box(double dt) {
   SimulationSettings st = test::open_box(0.05, dt);
   st.gravity = Vec3(0, 0, -1.625);
-  Simulation sim(st, MaterialTable({test::base_species()}, test::bare_interaction()));
+  return Simulation(st, MaterialTable({test::base_species()}, test::bare_interaction()));
+}
+
+Simulation falling_grain(double dt) {
+  Simulation sim = empty_box(dt);
   sim.add_particle(1, 0, 1.25e-3, 2500, Vec3(0, 0, 0), Vec3(0.3, 0, 0.5));
   return sim;
 }
@@ -40,4 +44,24 @@ TEST(TimeStepChange, ClockAndFreeFallCarryOnAcrossTheChange) {
   EXPECT_NEAR(x[2], 0.5 * t - 0.5 * g * t * t, 1e-14);
   EXPECT_NEAR(v[2], 0.5 - g * t, 1e-12);  // 6 000 rounded half-kicks; one step off would be 1e-5
   EXPECT_THROW(sim.set_timestep(0.0), std::invalid_argument);
+}
+
+TEST(TimeStepChange, ARestoredCheckpointKeepsTheClockOfTheChange) {
+  // A checkpoint taken after the change, restored into a simulation already at the new step (so set_timestep
+  // has nothing to do): it must go on exactly as the uninterrupted run.
+  const double dt1 = 5.51e-6, dt2 = 8.74e-6;
+  Simulation first = falling_grain(dt1);
+  first.run(100);
+  first.set_timestep(dt2);
+  first.run(100);
+  const RestartState saved = first.capture();
+  Simulation second = empty_box(dt2);
+  second.restore(saved);
+  first.run(300);
+  second.run(300);
+  EXPECT_EQ(second.counters().step, first.counters().step);
+  EXPECT_EQ(second.counters().time, first.counters().time);
+  EXPECT_NEAR(second.counters().time, 100 * dt1 + 400 * dt2, 1e-15);
+  EXPECT_EQ(second.store().x[0], first.store().x[0]);
+  EXPECT_EQ(second.store().v[0], first.store().v[0]);
 }

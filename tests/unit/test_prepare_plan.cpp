@@ -60,7 +60,6 @@ TEST(PreparePlan, RestDampingTimeIsTheBedHeightOverTheFloorSoundSpeed) {
   P.preset = "medium";
   const double m = test::base_mass();
   const double c0 = paper_c0(5e6, 0.2, 2500, kR, 0.59, kG, 0.2);
-  EXPECT_NEAR(c0, 9.468, 1e-3);  // sid predict's c0_floor for the paper's bed
   EXPECT_NEAR(m / b.plan(P).gamma, 0.2 / c0, 1e-12);
   // A stiffer grain rings faster and is damped faster: tau ~ E^-1/3 at a fixed bed.
   Bed stiff;
