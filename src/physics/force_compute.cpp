@@ -27,6 +27,11 @@ SID_HOT_INLINE Vec3 partner_position(const ParticleStore& s, std::size_t i, std:
   return xj;
 }
 
+// Marks a candidate (a Verlet entry index) whose partner is seen through a periodic image.
+constexpr std::uint32_t kImagePair = 0x80000000u;
+// The candidate scan keeps pairs up to this factor above the touching distance squared (a few ulps).
+constexpr double kScanMargin = 1.0 + 1e-12;
+
 // Canonical contact of particles i (lower id) and j: j is placed at its image relative to i, so every
 // copy of this contact (periodic duplicate, other rank) computes the same bits.
 SID_HOT_INLINE bool canonical_contact(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d,
@@ -88,28 +93,6 @@ SID_HOT_INLINE ContactHistory& current_history(NeighborList& nl, std::uint32_t s
     if (mode == HistoryMode::kContact) h.clear();
   }
   return h;
-}
-
-// Lane l of the batch: the state of pair (i, j), i the lower id, j at its image relative to i (the same
-// arithmetic for every copy of the contact, so every rank computes the same bits).
-SID_HOT_INLINE void gather_pair(const ParticleStore& s, std::size_t i, std::size_t j, const Domain& d,
-                                PairBatch& b, int l) {
-  const Vec3& xi = s.x[i];
-  double xj0 = s.x[j][0], xj1 = s.x[j][1], xj2 = s.x[j][2];
-  if (s.img[i] != s.img[j]) [[unlikely]] {
-    const Vec3 xj = partner_position(s, i, j, d);
-    xj0 = xj[0], xj1 = xj[1], xj2 = xj[2];
-  }
-  b.dx[l] = xi[0] - xj0, b.dy[l] = xi[1] - xj1, b.dz[l] = xi[2] - xj2;
-  const Vec3 &vi = s.v[i], &vj = s.v[j];
-  b.vx[l] = vi[0] - vj[0], b.vy[l] = vi[1] - vj[1], b.vz[l] = vi[2] - vj[2];
-  const Vec3 &wi = s.w[i], &wj = s.w[j];
-  b.wix[l] = wi[0], b.wiy[l] = wi[1], b.wiz[l] = wi[2];
-  b.wjx[l] = wj[0], b.wjy[l] = wj[1], b.wjz[l] = wj[2];
-  b.Ri[l] = s.radius[i], b.Rj[l] = s.radius[j];
-  b.mi[l] = s.mass[i], b.mj[l] = s.mass[j];
-  b.frozen_i[l] = s.frozen(i) ? 1.0 : 0.0;
-  b.frozen_j[l] = s.frozen(j) ? 1.0 : 0.0;
 }
 
 SID_HOT_INLINE ContactHistory lane_history(const PairBatch& b, int l) {
@@ -205,9 +188,27 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
   // The contacts cand[c0, c0 + lanes), in list order: gather each pair's state into the lanes, evaluate the
   // law on all lanes at once (SIMD), then add the forces in list order, so every particle still sums its
   // contributions in partner-key order.
+  // Raw views of the store for the lane loops (Vec3 is three contiguous doubles).
+  const double* const X_ = s.x.data()->data();
+  const double* const V_ = s.v.data()->data();
+  const double* const W_ = s.w.data()->data();
+  const double* const Rad_ = s.radius.data();
+  const double* const Mass_ = s.mass.data();
+  const std::uint8_t* const Flags_ = s.flags.data();
+  double* const F_ = s.f.data()->data();
+  double* const T_ = s.t.data()->data();
+  const std::size_t n_owned = s.n_owned();
+  std::size_t stale_springs = 0, contacts = 0;
   auto run_batch = [&](std::size_t c0, int lanes) {
+    // Local copies: the lambda's captures are references, which it would reload at every use.
+    const double* __restrict const X = X_, * __restrict const V = V_, * __restrict const W = W_;
+    const double* __restrict const Rad = Rad_, * __restrict const Mass = Mass_;
+    const std::uint8_t* __restrict const Flags = Flags_;
+    double* __restrict const F = F_, * __restrict const T = T_;
+    int image_lanes[kPairBatch], n_image = 0;
     for (int l = 0; l < lanes; ++l) {
-      const std::uint32_t k = cand[c0 + l];
+      const std::uint32_t c = cand[c0 + l];
+      const std::uint32_t k = c & ~kImagePair;
       const auto [i, j] = oriented_pair(nl, k, cand_row[c0 + l]);
       const std::uint32_t sl = nl.entries[k].slot;
       bool stale = false;
@@ -218,13 +219,30 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       } else {
         batch.xi0[l] = batch.xi1[l] = batch.xi2[l] = batch.mh0[l] = batch.mh1[l] = batch.mh2[l] = 0.0;
       }
-      gather_pair(s, i, j, d, batch, l);
+      const std::size_t i3 = 3 * i, j3 = 3 * j;
+      batch.dx[l] = X[i3] - X[j3], batch.dy[l] = X[i3 + 1] - X[j3 + 1], batch.dz[l] = X[i3 + 2] - X[j3 + 2];
+      batch.vx[l] = V[i3] - V[j3], batch.vy[l] = V[i3 + 1] - V[j3 + 1], batch.vz[l] = V[i3 + 2] - V[j3 + 2];
+      batch.wix[l] = W[i3], batch.wiy[l] = W[i3 + 1], batch.wiz[l] = W[i3 + 2];
+      batch.wjx[l] = W[j3], batch.wjy[l] = W[j3 + 1], batch.wjz[l] = W[j3 + 2];
+      batch.Ri[l] = Rad[i], batch.Rj[l] = Rad[j];
+      batch.mi[l] = Mass[i], batch.mj[l] = Mass[j];
+      batch.frozen_i[l] = static_cast<double>(Flags[i] & kFrozen);
+      batch.frozen_j[l] = static_cast<double>(Flags[j] & kFrozen);
       if (!uniform) batch.set_constants(l, mt.pair(s.species[i], s.species[j]));
+      image_lanes[n_image] = l;
+      n_image += (c & kImagePair) != 0;
       lane_i[l] = static_cast<std::int32_t>(i);
       lane_j[l] = static_cast<std::int32_t>(j);
       lane_k[l] = k;
       lane_slot[l] = sl;
       lane_stale[l] = stale;
+    }
+    // Pairs through a periodic image: j at its image relative to i.
+    for (int q = 0; q < n_image; ++q) {
+      const int l = image_lanes[q];
+      const Vec3 xj = partner_position(s, lane_i[l], lane_j[l], d);
+      const Vec3& xi = s.x[lane_i[l]];
+      batch.dx[l] = xi[0] - xj[0], batch.dy[l] = xi[1] - xj[1], batch.dz[l] = xi[2] - xj[2];
     }
     if (lanes < kPairBatch) batch.pad(lanes);
     evaluate_batch(batch, uniform, torsion, update, dt);
@@ -232,8 +250,9 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       if (!batch.touch[l]) continue;
       const std::size_t i = lane_i[l], j = lane_j[l];
       // Counted once over all copies of a contact: by the copy whose lower-id grain is owned here.
-      const std::size_t owned_lo = i < s.n_owned();
-      st.stale_springs += lane_stale[l] & owned_lo;
+      const std::size_t owned_lo = i < n_owned;
+      stale_springs += lane_stale[l] & owned_lo;
+      contacts += owned_lo;
       std::uint32_t sl = lane_slot[l];
       if (sl == NeighborList::kNoSlot) {
         nl.entries[lane_k[l]].slot = sl = nl.new_slot(lane_history(batch, l));
@@ -242,11 +261,10 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       }
       nl.touched_pass[sl] = pass;
       const Vec3 f(batch.fx[l], batch.fy[l], batch.fz[l]);
-      s.f[i] += f;
-      s.f[j] -= f;
-      s.t[i] += Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
-      s.t[j] += Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]);
-      st.contacts += owned_lo;
+      Eigen::Map<Vec3>(F + 3 * i) += f;
+      Eigen::Map<Vec3>(F + 3 * j) -= f;
+      Eigen::Map<Vec3>(T + 3 * i) += Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
+      Eigen::Map<Vec3>(T + 3 * j) += Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]);
       if constexpr (Sink::kRecords)
         sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), f,
                   Vec3(batch.dx[l], batch.dy[l], batch.dz[l]), batch.normal_force[l], batch.overlap[l]});
@@ -258,7 +276,7 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
   auto run_scalar = [&](std::size_t c0, int lanes) {
     ContactOutput out;
     for (int l = 0; l < lanes; ++l) {
-      const std::uint32_t k = cand[c0 + l];
+      const std::uint32_t k = cand[c0 + l] & ~kImagePair;
       const auto [i, j] = oriented_pair(nl, k, cand_row[c0 + l]);
       std::uint32_t sl = nl.entries[k].slot;
       ContactHistory fresh;
@@ -266,14 +284,14 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       ContactHistory* h = sl != NeighborList::kNoSlot ? &current_history(nl, sl, pass, mode, stale) : &fresh;
       if (!canonical_contact(s, i, j, d, mt, dt, update, *h, out)) continue;
       const std::size_t owned_lo = i < s.n_owned();
-      st.stale_springs += stale & owned_lo;
+      stale_springs += stale & owned_lo;
       if (sl == NeighborList::kNoSlot) nl.entries[k].slot = sl = nl.new_slot(fresh);
       nl.touched_pass[sl] = pass;
       s.f[i] += out.force_i;
       s.f[j] -= out.force_i;
       s.t[i] += out.torque_i;
       s.t[j] += out.torque_j;
-      st.contacts += owned_lo;
+      contacts += owned_lo;
       if constexpr (Sink::kRecords)
         sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
                   branch_of(s, i, j, d), out.normal_force, out.overlap});
@@ -312,15 +330,24 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       const std::int32_t b = nl.partner_index(k);
       const double rs = ra + s.radius[b];
       const double dx = xa[0] - s.x[b][0], dy = xa[1] - s.x[b][1], dz = xa[2] - s.x[b][2];
-      // Image pairs are decided by the exact test in the kernel.
-      const bool maybe = (dx * dx + dy * dy + dz * dz < rs * rs) | (s.img[b].packed() != ia);
-      cand[nc] = static_cast<std::uint32_t>(k);
+      // The kernel's touch test decides; the margin keeps every pair it could count despite rounding.
+      const double cut2 = rs * rs * kScanMargin;
+      bool maybe = dx * dx + dy * dy + dz * dz < cut2;
+      const bool image = s.img[b].packed() != ia;
+      if (image)
+          [[unlikely]] {  // the partner's image relative to the lower-id grain, as the kernel places it
+        const auto [i, j] = oriented_pair(nl, static_cast<std::uint32_t>(k), a);
+        maybe = (s.x[i] - partner_position(s, i, j, d)).squaredNorm() < cut2;
+      }
+      cand[nc] = static_cast<std::uint32_t>(k) | (image ? kImagePair : 0u);
       cand_row[nc] = a;
       nc += maybe;
     }
     if (nc >= kPendingCandidates) drain(false);
   }
   drain(true);
+  st.stale_springs += stale_springs;
+  st.contacts += contacts;
 }
 template void compute_pair_forces(ParticleStore&, NeighborList&, const Domain&, const MaterialTable&, double,
                                   bool, ForcePassStats&, NoContacts&);
