@@ -1,6 +1,7 @@
 #include "neighbor/neighbor_list.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "neighbor/periodic_images.h"
 
@@ -37,6 +38,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   grid = g;
   this->skin = skin;
   const std::size_t n = s.size();
+  if (n > kIndexMask) throw std::length_error("neighbor list: more than 2^30 particles on one rank");
   const std::int64_t nc = g.count();
   // Bin every non-mover particle at its image position: counting sort by cell, then by id inside a cell.
   std::vector<std::int64_t> cell(n, -1);
@@ -60,19 +62,27 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
       for (std::int32_t p = q; p > cell_start[c] && s.id[binned[p]] < s.id[binned[p - 1]]; --p)
         std::swap(binned[p], binned[p - 1]);
 
+  same_grains = !binned.empty();
+  if (same_grains) {
+    grain_radius = s.radius[binned[0]];
+    grain_mass = s.mass[binned[0]];
+    for (const std::int32_t i : binned) same_grains &= s.radius[i] == grain_radius && s.mass[i] == grain_mass;
+  }
   // Contiguous copies in binned order for the stencil scan.
   const std::size_t nb = binned.size();
   struct Binned {
     Vec3 x;
     double r;
     std::int64_t id;
+    std::uint32_t img;
     bool owned, frozen;
   };
   std::vector<Binned> bp(nb);
   const std::size_t n_owned = s.n_owned();
   for (std::size_t q = 0; q < nb; ++q) {
     const std::int32_t i = binned[q];
-    bp[q] = {pos[i], s.radius[i], s.id[i], static_cast<std::size_t>(i) < n_owned, s.frozen(i)};
+    bp[q] = {pos[i],     s.radius[i], s.id[i], s.img[i].packed(), static_cast<std::size_t>(i) < n_owned,
+             s.frozen(i)};
   }
   // Half stencil in ascending linear index: own cell (later entries only), then 13 cells after it.
   row_particle.assign(binned.begin(), binned.end());
@@ -117,7 +127,9 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
               const double cut = A.r + B.r + skin;
               const bool keep =
                   (A.owned | B.owned) & !(A.frozen & B.frozen) & ((A.x - B.x).squaredNorm() < cut * cut);
-              out[np] = {static_cast<std::uint32_t>(binned[q]) | (B.id < A.id ? kLowerId : 0u), kNoSlot};
+              out[np] = {static_cast<std::uint32_t>(binned[q]) | (B.id < A.id ? kLowerId : 0u) |
+                             (B.img != A.img ? kImagePartner : 0u),
+                         kNoSlot};
               np += keep;
             }
           };

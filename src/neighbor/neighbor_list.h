@@ -44,9 +44,17 @@ class NeighborList {
   };
   std::vector<Entry> entries;
   std::size_t longest_row = 0;  // entries of the longest row (sizes the force pass's candidate window)
+  // Every listed grain has this radius and mass (a monodisperse bed): the force pass then need not gather
+  // them per pair. Radius and mass do not change between builds (they are copied into ghosts at a build).
+  bool same_grains = false;
+  double grain_radius = 0, grain_mass = 0;
   static constexpr std::uint32_t kLowerId = 0x80000000u;
+  // Set when the two grains are seen through a periodic image of one another (their image codes differ;
+  // fixed between builds), so the force pass's scan need not load the codes.
+  static constexpr std::uint32_t kImagePartner = 0x40000000u;
+  static constexpr std::uint32_t kIndexMask = 0x3fffffffu;  // the partner's index: at most 2^30 per rank
   std::int32_t partner_index(std::size_t k) const {
-    return static_cast<std::int32_t>(entries[k].partner & ~kLowerId);
+    return static_cast<std::int32_t>(entries[k].partner & kIndexMask);
   }
   // Contact history lives in compact slots: only pairs that have touched since the last build own one, so an
   // entry holds a 4-byte slot instead of a 48-byte history (the 100k-particle bed no longer spills from L3).

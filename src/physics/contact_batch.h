@@ -46,14 +46,24 @@ struct PairBatch {
     eta_r[l] = pc.rolling_damping;
     k_c[l] = pc.cohesion;
   }
+  // Every lane's radii and masses (a monodisperse bed: set once, and pad() keeps them).
+  void set_grains(double R, double m) {
+    for (int l = 0; l < kPairBatch; ++l) {
+      Ri[l] = Rj[l] = R;
+      mi[l] = mj[l] = m;
+    }
+  }
   // Lanes [from, kPairBatch) become a pair far apart, so a partly filled batch runs the same SIMD code.
-  void pad(int from) {
+  // `keep_grains` keeps the lanes' radii and masses (set_grains) and sets the pair apart by more than them.
+  void pad(int from, bool keep_grains = false) {
     for (int l = from; l < kPairBatch; ++l) {
-      dx[l] = 1.0;
+      dx[l] = keep_grains ? 1.0 + 2.0 * (Ri[l] + Rj[l]) : 1.0;
       dy[l] = dz[l] = vx[l] = vy[l] = vz[l] = 0.0;
       wix[l] = wiy[l] = wiz[l] = wjx[l] = wjy[l] = wjz[l] = 0.0;
-      Ri[l] = Rj[l] = 0.25;
-      mi[l] = mj[l] = 1.0;
+      if (!keep_grains) {
+        Ri[l] = Rj[l] = 0.25;
+        mi[l] = mj[l] = 1.0;
+      }
       frozen_i[l] = frozen_j[l] = 0.0;
       xi0[l] = xi1[l] = xi2[l] = mh0[l] = mh1[l] = mh2[l] = 0.0;
       set_constants(l, PairConstants{1.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0});

@@ -78,7 +78,7 @@ SID_HOT_INLINE void for_each_mover_partner(const ParticleStore& s, const Neighbo
 SID_HOT_INLINE std::pair<std::size_t, std::size_t> oriented_pair(const NeighborList& nl, std::uint32_t k,
                                                                  std::int32_t a) {
   const std::uint32_t e = nl.entries[k].partner;
-  const std::size_t b = e & ~NeighborList::kLowerId;
+  const std::size_t b = e & NeighborList::kIndexMask;
   return (e & NeighborList::kLowerId) ? std::pair<std::size_t, std::size_t>{b, a}
                                       : std::pair<std::size_t, std::size_t>{a, b};
 }
@@ -182,6 +182,8 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
   cand.resize(nl.longest_row + kPendingCandidates);
   cand_row.resize(nl.longest_row + kPendingCandidates);
   PairBatch batch;
+  const bool same_grains = nl.same_grains;
+  if (same_grains) batch.set_grains(nl.grain_radius, nl.grain_mass);
   std::int32_t lane_i[kPairBatch], lane_j[kPairBatch];
   std::uint32_t lane_k[kPairBatch], lane_slot[kPairBatch];
   bool lane_stale[kPairBatch];
@@ -224,8 +226,10 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       batch.vx[l] = V[i3] - V[j3], batch.vy[l] = V[i3 + 1] - V[j3 + 1], batch.vz[l] = V[i3 + 2] - V[j3 + 2];
       batch.wix[l] = W[i3], batch.wiy[l] = W[i3 + 1], batch.wiz[l] = W[i3 + 2];
       batch.wjx[l] = W[j3], batch.wjy[l] = W[j3 + 1], batch.wjz[l] = W[j3 + 2];
-      batch.Ri[l] = Rad[i], batch.Rj[l] = Rad[j];
-      batch.mi[l] = Mass[i], batch.mj[l] = Mass[j];
+      if (!same_grains) {
+        batch.Ri[l] = Rad[i], batch.Rj[l] = Rad[j];
+        batch.mi[l] = Mass[i], batch.mj[l] = Mass[j];
+      }
       batch.frozen_i[l] = static_cast<double>(Flags[i] & kFrozen);
       batch.frozen_j[l] = static_cast<double>(Flags[j] & kFrozen);
       if (!uniform) batch.set_constants(l, mt.pair(s.species[i], s.species[j]));
@@ -244,7 +248,7 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
       const Vec3& xi = s.x[lane_i[l]];
       batch.dx[l] = xi[0] - xj[0], batch.dy[l] = xi[1] - xj[1], batch.dz[l] = xi[2] - xj[2];
     }
-    if (lanes < kPairBatch) batch.pad(lanes);
+    if (lanes < kPairBatch) batch.pad(lanes, same_grains);
     evaluate_batch(batch, uniform, torsion, update, dt);
     for (int l = 0; l < lanes; ++l) {
       if (!batch.touch[l]) continue;
@@ -321,30 +325,44 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
   // The scan (branch-free) keeps the entries that may touch: about 2/3 of the Verlet entries are apart, and
   // testing them inside the kernel would cost a mispredicted branch each. Batches run as soon as they fill,
   // while the partners just scanned are still in cache.
-  for (std::size_t r = 0; r < rows; ++r) {
-    const std::int32_t a = nl.row_particle[r];
-    const Vec3 xa = s.x[a];
-    const double ra = s.radius[a];
-    const std::uint32_t ia = s.img[a].packed();
-    for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
-      const std::int32_t b = nl.partner_index(k);
-      const double rs = ra + s.radius[b];
-      const double dx = xa[0] - s.x[b][0], dy = xa[1] - s.x[b][1], dz = xa[2] - s.x[b][2];
-      // The kernel's touch test decides; the margin keeps every pair it could count despite rounding.
-      const double cut2 = rs * rs * kScanMargin;
-      bool maybe = dx * dx + dy * dy + dz * dz < cut2;
-      const bool image = s.img[b].packed() != ia;
-      if (image)
-          [[unlikely]] {  // the partner's image relative to the lower-id grain, as the kernel places it
-        const auto [i, j] = oriented_pair(nl, static_cast<std::uint32_t>(k), a);
-        maybe = (s.x[i] - partner_position(s, i, j, d)).squaredNorm() < cut2;
+  // A monodisperse bed has one touching distance: no radius to load per entry.
+  const double same_cut2 = 4.0 * nl.grain_radius * nl.grain_radius * kScanMargin;
+  auto scan_rows = [&]<bool kSameGrains>() {
+    const double* const X = X_;
+    const double* const Rad = Rad_;
+    const NeighborList::Entry* const E = nl.entries.data();
+    for (std::size_t r = 0; r < rows; ++r) {
+      const std::int32_t a = nl.row_particle[r];
+      const double xa0 = X[3 * a], xa1 = X[3 * a + 1], xa2 = X[3 * a + 2];
+      const double ra = Rad[a];
+      for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
+        const std::uint32_t e = E[k].partner;
+        const std::size_t b = e & NeighborList::kIndexMask;
+        const double dx = xa0 - X[3 * b], dy = xa1 - X[3 * b + 1], dz = xa2 - X[3 * b + 2];
+        // The kernel's touch test decides; the margin keeps every pair it could count despite rounding.
+        double cut2 = same_cut2;
+        if constexpr (!kSameGrains) {
+          const double rs = ra + Rad[b];
+          cut2 = rs * rs * kScanMargin;
+        }
+        bool maybe = dx * dx + dy * dy + dz * dz < cut2;
+        const bool image = (e & NeighborList::kImagePartner) != 0;
+        if (image)
+            [[unlikely]] {  // the partner's image relative to the lower-id grain, as the kernel places it
+          const auto [i, j] = oriented_pair(nl, static_cast<std::uint32_t>(k), a);
+          maybe = (s.x[i] - partner_position(s, i, j, d)).squaredNorm() < cut2;
+        }
+        cand[nc] = static_cast<std::uint32_t>(k) | (image ? kImagePair : 0u);
+        cand_row[nc] = a;
+        nc += maybe;
       }
-      cand[nc] = static_cast<std::uint32_t>(k) | (image ? kImagePair : 0u);
-      cand_row[nc] = a;
-      nc += maybe;
+      if (nc >= kPendingCandidates) drain(false);
     }
-    if (nc >= kPendingCandidates) drain(false);
-  }
+  };
+  if (same_grains)
+    scan_rows.template operator()<true>();
+  else
+    scan_rows.template operator()<false>();
   drain(true);
   st.stale_springs += stale_springs;
   st.contacts += contacts;
