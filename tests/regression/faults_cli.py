@@ -60,8 +60,9 @@ p = sid("run", "noset.toml", "-q")
 check("[[set]] selecting nothing warns", p.returncode == 0 and "[[set]] number 1 selects no particle" in p.stderr,
       p.stderr.strip()[:160])
 
-# SIGINT: a run long enough to be interrupted, then resumed to the end, equals the straight run.
-N = 3000
+# SIGINT: a run long enough to be interrupted, then resumed to the end, equals the straight run. About 1 s of
+# stepping: 3 000 steps (0.1 s) ended before the signal arrived once the pair pass got faster.
+N = 30000
 open("straight.toml", "w").write(base_config(BED, N) + impact_sets((1.0, 0, 0)))
 open("ctrlc.toml", "w").write(base_config(BED, N, run="progress_seconds = 0.1\n") + impact_sets((1.0, 0, 0)))
 sid("run", "straight.toml", "-q", check=True)
