@@ -184,7 +184,7 @@ const std::vector<SchemaEntry>& config_schema() {
          "(at rest before the final material locks the bed)"},
         {"prepare", "settle_damping_time", "float", "s", "H / c0(H)",
          "once landed: viscous damping F -= gamma v with gamma = m / this (largest grain; 0 = off); unset: "
-         "the bed height over the paper's sound speed at the floor (eq. 5); 0.01 s for a resettle"},
+         "the bed height over the paper's sound speed at the floor (eq. 5)"},
         {"prepare", "max_steps", "integer", "steps", "400000", "limit per stage; reaching it is an error"},
         {"prepare", "floor_raft", "float", "m", "1.6 R",
          "grains with centres below floor + this are frozen: the rough floor of the piston runs"},

@@ -15,12 +15,8 @@ constexpr double kBaseRadius = 1.25e-3;  // the paper's base grain; fill speeds 
 // for many zeroing intervals, and a bed sinking under it creeps at ~ g tau (unbalanced force) until its
 // contacts carry its weight. The time a wave takes to cross the bed, H / c0(H) (paper eq. 5 at the floor),
 // balances the two: 0.021 s for the paper's 160 R bed, 0.008-0.012 s for 48-80 R ones (docs/preparation.md).
-// A resettle starts from a packed bed that only has to take up its new weight or stiffness: it keeps the
-// 0.01 s that prepare.resettle_swaps validates (with H / c0 the 10x denser swap ended at 0.84 of its
-// overburden 6 R down, fresh pours at 0.95).
 double rest_damping_time(const PrepareSpec& P, const Species& base, double height, double g) {
-  if (!P.from.empty()) return 0.01;
-  const double phi = preset_target_phi(P.preset);
+  const double phi = P.from.empty() ? preset_target_phi(P.preset) : 0.6;
   const double c0 = theory::sound_speed_at_depth(base.youngs_modulus, base.poisson_ratio, base.density,
                                                  base.radius, phi, g, height);
   return c0 > 0 && std::isfinite(c0) ? height / c0 : 0.01;  // no gravity: no weight to carry

@@ -72,7 +72,4 @@ TEST(PreparePlan, RestDampingTimeIsTheBedHeightOverTheFloorSoundSpeed) {
   EXPECT_EQ(b.plan(P).gamma, 0.0);
   P.settle_damping_time = -1;
   EXPECT_NEAR(m / b.plan(P, 0, 0.0).gamma, 0.01, 1e-15);
-  // A resettle keeps the fixed 0.01 s (prepare.resettle_swaps: the denser swap carries its overburden).
-  P.from = "bed.h5";
-  EXPECT_NEAR(m / b.plan(P).gamma, 0.01, 1e-15);
 }
