@@ -119,7 +119,12 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
           // the candidates are out of range, and a branch on it mispredicts).
           std::size_t candidates = cell_start[c0 + 1] - (r + 1);
           for (int k = 0; k < m; ++k) candidates += cell_start[ncell[k] + 1] - cell_start[ncell[k]];
-          if (np + candidates > entries.size()) entries.resize(np + candidates);
+          if (np + candidates > entries.size()) {
+            // Row offsets are int32 and the force pass flags candidates in bit 31 of the entry index.
+            if (np + candidates > 0x7fffffffu)
+              throw std::length_error("neighbor list: more than 2^31 pairs on one rank");
+            entries.resize(np + candidates);
+          }
           Entry* const out = entries.data();
           auto scan = [&](std::int32_t q0, std::int32_t q1) {
             for (std::int32_t q = q0; q < q1; ++q) {

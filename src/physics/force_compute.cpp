@@ -322,10 +322,10 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
     }
     nc -= c0;
   };
-  // The scan (branch-free) keeps the entries that may touch: about 2/3 of the Verlet entries are apart, and
-  // testing them inside the kernel would cost a mispredicted branch each. Batches run as soon as they fill,
-  // while the partners just scanned are still in cache.
-  // A monodisperse bed has one touching distance: no radius to load per entry.
+  // The scan (branch-free but for the rare image pairs) keeps the entries that may touch: about 2/3 of the
+  // Verlet entries are apart, and testing them inside the kernel would cost a mispredicted branch each.
+  // Batches run as soon as they fill, while the partners just scanned are still in cache. A monodisperse bed
+  // has one touching distance: no radius to load per entry.
   const double same_cut2 = 4.0 * nl.grain_radius * nl.grain_radius * kScanMargin;
   auto scan_rows = [&]<bool kSameGrains>() {
     const double* const X = X_;
