@@ -4,9 +4,6 @@
 // another density far above it, which touches nothing but sends the whole pass down the general path.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <random>
-
 #include "engine/simulation.h"
 #include "support/base_case.h"
 
@@ -25,17 +22,7 @@ Simulation make_bed(bool odd_grain) {
   st.gravity = Vec3(0, 0, -9.81);
   st.skin = 0.5 * kR;
   Simulation sim(st, MaterialTable({test::base_species()}, InteractionParams{}));  // cohesion and rolling on
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> jitter(-5e-5, 5e-5), vel(-0.4, 0.4);
-  std::int64_t id = 1;
-  for (int k = 0; k < 5; ++k)
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 8; ++i) {
-        const Vec3 x((i + 0.5) * 0.003 + jitter(rng), std::fmod((j + 0.5) * 0.0027 + 0.0012, 0.008),
-                     0.0013 + k * 0.0026 + jitter(rng));
-        sim.add_particle(id++, 0, kR, 2500, x, Vec3(vel(rng), vel(rng), vel(rng)),
-                         Vec3(vel(rng), vel(rng), vel(rng)) / kR);
-      }
+  const std::int64_t id = test::add_jittered_lattice(sim, 11, true);
   if (odd_grain) sim.add_particle(id, 0, kR, 2600, Vec3(0.012, 0.004, 0.028), Vec3::Zero());
   return sim;
 }

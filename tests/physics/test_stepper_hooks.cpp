@@ -27,16 +27,7 @@ Simulation make_bed() {
   st.gravity = Vec3(0, 0, -9.81);
   st.skin = 0.5 * kR;
   Simulation sim(st, MaterialTable({test::base_species()}, InteractionParams{}));
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> jitter(-5e-5, 5e-5), vel(-0.4, 0.4);
-  std::int64_t id = 1;
-  for (int k = 0; k < 5; ++k)
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 8; ++i) {
-        const Vec3 x((i + 0.5) * 0.003 + jitter(rng), std::fmod((j + 0.5) * 0.0027 + 0.0012, 0.008),
-                     0.0013 + k * 0.0026 + jitter(rng));
-        sim.add_particle(id++, 0, kR, 2500, x, Vec3(vel(rng), vel(rng), vel(rng)));
-      }
+  const std::int64_t id = test::add_jittered_lattice(sim, 7, false);
   sim.add_particle(id, 0, kR, 2500, Vec3(0.0013, 0.004, 0.0004), Vec3(0.5, 0, 0), Vec3::Zero(), true);
   return sim;
 }
