@@ -145,8 +145,13 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
         }
       }
   entries.resize(np);
-  // Carry histories over. The saved pairs of a particle with the lower id are one contiguous range of
-  // `saved_` (sorted by key), so each entry needs a short scan instead of a search.
+  carry_histories(s, pos, mode);
+}
+
+// Gives the saved histories to the new entries. The saved pairs of a particle with the lower id are one
+// contiguous range of `saved_` (sorted by key), so each entry needs a short scan instead of a search.
+void NeighborList::carry_histories(const ParticleStore& s, const std::vector<Vec3>& pos, HistoryMode mode) {
+  const std::size_t n = s.size();
   histories.clear();
   touched_pass.clear();
   reserve_slots();
@@ -173,7 +178,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
       }
     }
     const bool at_build = mode == HistoryMode::kLiggghts;
-    for (std::size_t r = 0; r < binned.size(); ++r) {
+    for (std::size_t r = 0; r < row_particle.size(); ++r) {
       const std::int32_t a = row_particle[r];
       for (std::int32_t k = row_start[r]; k < row_start[r + 1]; ++k) {
         const std::int32_t b = partner_index(k);

@@ -114,6 +114,8 @@ class NeighborList {
   std::vector<std::int32_t> scratch_row;
 
  private:
+  // build()'s last phase: the saved histories into the new entries (pos: the binned image positions).
+  void carry_histories(const ParticleStore& s, const std::vector<Vec3>& pos, HistoryMode mode);
   std::vector<std::pair<PairKey, ContactHistory>> saved_;
 };
 

@@ -166,176 +166,66 @@ void zero_forces(ParticleStore& s) {
   std::fill(s.t.begin(), s.t.end(), Vec3::Zero());
 }
 
+namespace {
+// One force pass over the Verlet list, in phases: the scan keeps the entries that may touch, batches of
+// kPairBatch candidates are filled into lanes, evaluated on all lanes at once (SIMD) and added back in list
+// order, so every particle still sums its contributions in partner-key order.
 template <class Sink>
-void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
-                         double dt, bool update, ForcePassStats& st, Sink& sink) {
-  const HistoryMode mode = mt.interaction().history;
-  const std::uint32_t pass = ++nl.pass;
-  const PairConstants* uniform = uniform_constants(mt);
-  const bool torsion = mt.interaction().torsion;
-  const std::size_t rows = nl.row_particle.size();
+class PairPass {
+ public:
+  PairPass(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt, double dt,
+           bool update, Sink& sink)
+      : s_(s),
+        nl_(nl),
+        d_(d),
+        mt_(mt),
+        sink_(sink),
+        dt_(dt),
+        update_(update),
+        mode_(mt.interaction().history),
+        torsion_(mt.interaction().torsion),
+        pass_(++nl.pass),
+        uniform_(uniform_constants(mt)),
+        same_grains_(nl.same_grains),
+        cand_(nl.scratch_entry),
+        cand_row_(nl.scratch_row) {
+    cand_.resize(nl.longest_row + kPendingCandidates);
+    cand_row_.resize(nl.longest_row + kPendingCandidates);
+    if (same_grains_) batch_.set_grains(nl.grain_radius, nl.grain_mass);
+  }
+
+  // Scans every row, running batches as they fill, then the rest; adds the counts to st.
+  void run(ForcePassStats& st) {
+    if (same_grains_)
+      scan_rows<true>();
+    else
+      scan_rows<false>();
+    drain(true);
+    st.stale_springs += stale_springs_;
+    st.contacts += contacts_;
+  }
+
+ private:
   // Candidates waiting for their batches: the scan runs ahead by about kPendingCandidates (tight loops,
   // and the partners just scanned still in L2), plus one row.
-  constexpr std::size_t kPendingCandidates = 2048;
-  std::vector<std::uint32_t>& cand = nl.scratch_entry;
-  std::vector<std::int32_t>& cand_row = nl.scratch_row;
-  cand.resize(nl.longest_row + kPendingCandidates);
-  cand_row.resize(nl.longest_row + kPendingCandidates);
-  PairBatch batch;
-  const bool same_grains = nl.same_grains;
-  if (same_grains) batch.set_grains(nl.grain_radius, nl.grain_mass);
-  std::int32_t lane_i[kPairBatch], lane_j[kPairBatch];
-  std::uint32_t lane_k[kPairBatch], lane_slot[kPairBatch];
-  bool lane_stale[kPairBatch];
-  // The contacts cand[c0, c0 + lanes), in list order: gather each pair's state into the lanes, evaluate the
-  // law on all lanes at once (SIMD), then add the forces in list order, so every particle still sums its
-  // contributions in partner-key order.
-  // Raw views of the store for the lane loops (Vec3 is three contiguous doubles).
-  const double* const X_ = s.x.data()->data();
-  const double* const V_ = s.v.data()->data();
-  const double* const W_ = s.w.data()->data();
-  const double* const Rad_ = s.radius.data();
-  const double* const Mass_ = s.mass.data();
-  const std::uint8_t* const Flags_ = s.flags.data();
-  double* const F_ = s.f.data()->data();
-  double* const T_ = s.t.data()->data();
-  const std::size_t n_owned = s.n_owned();
-  std::size_t stale_springs = 0, contacts = 0;
-  auto run_batch = [&](std::size_t c0, int lanes) {
-    // Local copies: the lambda's captures are references, which it would reload at every use.
-    const double* __restrict const X = X_, * __restrict const V = V_, * __restrict const W = W_;
-    const double* __restrict const Rad = Rad_, * __restrict const Mass = Mass_;
-    const std::uint8_t* __restrict const Flags = Flags_;
-    double* __restrict const F = F_, * __restrict const T = T_;
-    int image_lanes[kPairBatch], n_image = 0;
-    for (int l = 0; l < lanes; ++l) {
-      const std::uint32_t c = cand[c0 + l];
-      const std::uint32_t k = c & ~kImagePair;
-      const auto [i, j] = oriented_pair(nl, k, cand_row[c0 + l]);
-      const std::uint32_t sl = nl.entries[k].slot;
-      bool stale = false;
-      if (sl != NeighborList::kNoSlot) {
-        const ContactHistory& h = current_history(nl, sl, pass, mode, stale);
-        batch.xi0[l] = h.xi[0], batch.xi1[l] = h.xi[1], batch.xi2[l] = h.xi[2];
-        batch.mh0[l] = h.Mh[0], batch.mh1[l] = h.Mh[1], batch.mh2[l] = h.Mh[2];
-      } else {
-        batch.xi0[l] = batch.xi1[l] = batch.xi2[l] = batch.mh0[l] = batch.mh1[l] = batch.mh2[l] = 0.0;
-      }
-      const std::size_t i3 = 3 * i, j3 = 3 * j;
-      batch.dx[l] = X[i3] - X[j3], batch.dy[l] = X[i3 + 1] - X[j3 + 1], batch.dz[l] = X[i3 + 2] - X[j3 + 2];
-      batch.vx[l] = V[i3] - V[j3], batch.vy[l] = V[i3 + 1] - V[j3 + 1], batch.vz[l] = V[i3 + 2] - V[j3 + 2];
-      batch.wix[l] = W[i3], batch.wiy[l] = W[i3 + 1], batch.wiz[l] = W[i3 + 2];
-      batch.wjx[l] = W[j3], batch.wjy[l] = W[j3 + 1], batch.wjz[l] = W[j3 + 2];
-      if (!same_grains) {
-        batch.Ri[l] = Rad[i], batch.Rj[l] = Rad[j];
-        batch.mi[l] = Mass[i], batch.mj[l] = Mass[j];
-      }
-      batch.frozen_i[l] = static_cast<double>(Flags[i] & kFrozen);
-      batch.frozen_j[l] = static_cast<double>(Flags[j] & kFrozen);
-      if (!uniform) batch.set_constants(l, mt.pair(s.species[i], s.species[j]));
-      image_lanes[n_image] = l;
-      n_image += (c & kImagePair) != 0;
-      lane_i[l] = static_cast<std::int32_t>(i);
-      lane_j[l] = static_cast<std::int32_t>(j);
-      lane_k[l] = k;
-      lane_slot[l] = sl;
-      lane_stale[l] = stale;
-    }
-    // Pairs through a periodic image: j at its image relative to i.
-    for (int q = 0; q < n_image; ++q) {
-      const int l = image_lanes[q];
-      const Vec3 xj = partner_position(s, lane_i[l], lane_j[l], d);
-      const Vec3& xi = s.x[lane_i[l]];
-      batch.dx[l] = xi[0] - xj[0], batch.dy[l] = xi[1] - xj[1], batch.dz[l] = xi[2] - xj[2];
-    }
-    if (lanes < kPairBatch) batch.pad(lanes, same_grains);
-    evaluate_batch(batch, uniform, torsion, update, dt);
-    for (int l = 0; l < lanes; ++l) {
-      if (!batch.touch[l]) continue;
-      const std::size_t i = lane_i[l], j = lane_j[l];
-      // Counted once over all copies of a contact: by the copy whose lower-id grain is owned here.
-      const std::size_t owned_lo = i < n_owned;
-      stale_springs += lane_stale[l] & owned_lo;
-      contacts += owned_lo;
-      std::uint32_t sl = lane_slot[l];
-      if (sl == NeighborList::kNoSlot) {
-        nl.entries[lane_k[l]].slot = sl = nl.new_slot(lane_history(batch, l));
-      } else if (update) {
-        nl.histories[sl] = lane_history(batch, l);
-      }
-      nl.touched_pass[sl] = pass;
-      const Vec3 f(batch.fx[l], batch.fy[l], batch.fz[l]);
-      Eigen::Map<Vec3>(F + 3 * i) += f;
-      Eigen::Map<Vec3>(F + 3 * j) -= f;
-      Eigen::Map<Vec3>(T + 3 * i) += Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
-      Eigen::Map<Vec3>(T + 3 * j) += Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]);
-      if constexpr (Sink::kRecords)
-        sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), f,
-                  Vec3(batch.dx[l], batch.dy[l], batch.dz[l]), batch.normal_force[l], batch.overlap[l]});
-    }
-  };
-  // Without AVX the batch loop cannot be vectorised and its selects (both arms on every lane) make it slower
-  // than the scalar law: such builds (the portable preset) evaluate the candidates one by one, in the same
-  // order.
-  auto run_scalar = [&](std::size_t c0, int lanes) {
-    ContactOutput out;
-    for (int l = 0; l < lanes; ++l) {
-      const std::uint32_t k = cand[c0 + l] & ~kImagePair;
-      const auto [i, j] = oriented_pair(nl, k, cand_row[c0 + l]);
-      std::uint32_t sl = nl.entries[k].slot;
-      ContactHistory fresh;
-      bool stale = false;
-      ContactHistory* h = sl != NeighborList::kNoSlot ? &current_history(nl, sl, pass, mode, stale) : &fresh;
-      if (!canonical_contact(s, i, j, d, mt, dt, update, *h, out)) continue;
-      const std::size_t owned_lo = i < s.n_owned();
-      stale_springs += stale & owned_lo;
-      if (sl == NeighborList::kNoSlot) nl.entries[k].slot = sl = nl.new_slot(fresh);
-      nl.touched_pass[sl] = pass;
-      s.f[i] += out.force_i;
-      s.f[j] -= out.force_i;
-      s.t[i] += out.torque_i;
-      s.t[j] += out.torque_j;
-      contacts += owned_lo;
-      if constexpr (Sink::kRecords)
-        sink.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
-                  branch_of(s, i, j, d), out.normal_force, out.overlap});
-    }
-  };
-  auto run = [&](std::size_t c0, int lanes) {
-    if constexpr (kBatchedPairs)
-      run_batch(c0, lanes);
-    else
-      run_scalar(c0, lanes);
-  };
-  // Runs the full batches of the pending candidates (all of them with `last`) and keeps the rest in front.
-  std::size_t nc = 0;
-  auto drain = [&](bool last) {
-    std::size_t c0 = 0;
-    for (; c0 + kPairBatch <= nc; c0 += kPairBatch) run(c0, kPairBatch);
-    if (last && c0 < nc) {
-      run(c0, static_cast<int>(nc - c0));
-      c0 = nc;
-    }
-    for (std::size_t q = c0; q < nc; ++q) {
-      cand[q - c0] = cand[q];
-      cand_row[q - c0] = cand_row[q];
-    }
-    nc -= c0;
-  };
+  static constexpr std::size_t kPendingCandidates = 2048;
+
   // The scan (branch-free but for the rare image pairs) keeps the entries that may touch: about 2/3 of the
   // Verlet entries are apart, and testing them inside the kernel would cost a mispredicted branch each.
   // Batches run as soon as they fill, while the partners just scanned are still in cache. A monodisperse bed
   // has one touching distance: no radius to load per entry.
-  const double same_cut2 = 4.0 * nl.grain_radius * nl.grain_radius * kScanMargin;
-  auto scan_rows = [&]<bool kSameGrains>() {
-    const double* const X = X_;
-    const double* const Rad = Rad_;
-    const NeighborList::Entry* const E = nl.entries.data();
+  template <bool kSameGrains>
+  void scan_rows() {
+    const double* const X = s_.x.data()->data();
+    const double* const Rad = s_.radius.data();
+    const NeighborList::Entry* const E = nl_.entries.data();
+    const double same_cut2 = 4.0 * nl_.grain_radius * nl_.grain_radius * kScanMargin;
+    const std::size_t rows = nl_.row_particle.size();
     for (std::size_t r = 0; r < rows; ++r) {
-      const std::int32_t a = nl.row_particle[r];
+      const std::int32_t a = nl_.row_particle[r];
       const double xa0 = X[3 * a], xa1 = X[3 * a + 1], xa2 = X[3 * a + 2];
       const double ra = Rad[a];
-      for (std::int32_t k = nl.row_start[r]; k < nl.row_start[r + 1]; ++k) {
+      for (std::int32_t k = nl_.row_start[r]; k < nl_.row_start[r + 1]; ++k) {
         const std::uint32_t e = E[k].partner;
         const std::size_t b = e & NeighborList::kIndexMask;
         const double dx = xa0 - X[3 * b], dy = xa1 - X[3 * b + 1], dz = xa2 - X[3 * b + 2];
@@ -349,23 +239,185 @@ void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, co
         const bool image = (e & NeighborList::kImagePartner) != 0;
         if (image)
             [[unlikely]] {  // the partner's image relative to the lower-id grain, as the kernel places it
-          const auto [i, j] = oriented_pair(nl, static_cast<std::uint32_t>(k), a);
-          maybe = (s.x[i] - partner_position(s, i, j, d)).squaredNorm() < cut2;
+          const auto [i, j] = oriented_pair(nl_, static_cast<std::uint32_t>(k), a);
+          maybe = (s_.x[i] - partner_position(s_, i, j, d_)).squaredNorm() < cut2;
         }
-        cand[nc] = static_cast<std::uint32_t>(k) | (image ? kImagePair : 0u);
-        cand_row[nc] = a;
-        nc += maybe;
+        cand_[nc_] = static_cast<std::uint32_t>(k) | (image ? kImagePair : 0u);
+        cand_row_[nc_] = a;
+        nc_ += maybe;
       }
-      if (nc >= kPendingCandidates) drain(false);
+      if (nc_ >= kPendingCandidates) drain(false);
     }
-  };
-  if (same_grains)
-    scan_rows.template operator()<true>();
-  else
-    scan_rows.template operator()<false>();
-  drain(true);
-  st.stale_springs += stale_springs;
-  st.contacts += contacts;
+  }
+
+  // Runs the full batches of the pending candidates (all of them with `last`) and keeps the rest in front.
+  void drain(bool last) {
+    std::size_t c0 = 0;
+    for (; c0 + kPairBatch <= nc_; c0 += kPairBatch) run_lanes(c0, kPairBatch);
+    if (last && c0 < nc_) {
+      run_lanes(c0, static_cast<int>(nc_ - c0));
+      c0 = nc_;
+    }
+    for (std::size_t q = c0; q < nc_; ++q) {
+      cand_[q - c0] = cand_[q];
+      cand_row_[q - c0] = cand_row_[q];
+    }
+    nc_ -= c0;
+  }
+
+  // Without AVX the batch loop cannot be vectorised and its selects (both arms on every lane) make it slower
+  // than the scalar law: such builds (the portable preset) evaluate the candidates one by one, in the same
+  // order.
+  void run_lanes(std::size_t c0, int lanes) {
+    if constexpr (kBatchedPairs) {
+      fill_lanes(c0, lanes);
+      if (lanes < kPairBatch) batch_.pad(lanes, same_grains_);
+      evaluate_batch(batch_, uniform_, torsion_, update_, dt_);
+      add_lanes(lanes);
+    } else {
+      run_scalar(c0, lanes);
+    }
+  }
+
+  // The state of the contacts cand[c0, c0 + lanes) into the lanes: i the lower id, j at its image
+  // relative to i (the same arithmetic for every copy of the contact, so every rank computes the same bits).
+  SID_HOT_INLINE void fill_lanes(std::size_t c0, int lanes) {
+    // Raw views of the store (Vec3 is three contiguous doubles), local so they stay in registers.
+    const double* __restrict const X = s_.x.data()->data();
+    const double* __restrict const V = s_.v.data()->data();
+    const double* __restrict const W = s_.w.data()->data();
+    const double* __restrict const Rad = s_.radius.data();
+    const double* __restrict const Mass = s_.mass.data();
+    const std::uint8_t* __restrict const Flags = s_.flags.data();
+    PairBatch& batch = batch_;
+    int image_lanes[kPairBatch], n_image = 0;
+    for (int l = 0; l < lanes; ++l) {
+      const std::uint32_t c = cand_[c0 + l];
+      const std::uint32_t k = c & ~kImagePair;
+      const auto [i, j] = oriented_pair(nl_, k, cand_row_[c0 + l]);
+      const std::uint32_t sl = nl_.entries[k].slot;
+      bool stale = false;
+      if (sl != NeighborList::kNoSlot) {
+        const ContactHistory& h = current_history(nl_, sl, pass_, mode_, stale);
+        batch.xi0[l] = h.xi[0], batch.xi1[l] = h.xi[1], batch.xi2[l] = h.xi[2];
+        batch.mh0[l] = h.Mh[0], batch.mh1[l] = h.Mh[1], batch.mh2[l] = h.Mh[2];
+      } else {
+        batch.xi0[l] = batch.xi1[l] = batch.xi2[l] = batch.mh0[l] = batch.mh1[l] = batch.mh2[l] = 0.0;
+      }
+      const std::size_t i3 = 3 * i, j3 = 3 * j;
+      batch.dx[l] = X[i3] - X[j3], batch.dy[l] = X[i3 + 1] - X[j3 + 1], batch.dz[l] = X[i3 + 2] - X[j3 + 2];
+      batch.vx[l] = V[i3] - V[j3], batch.vy[l] = V[i3 + 1] - V[j3 + 1], batch.vz[l] = V[i3 + 2] - V[j3 + 2];
+      batch.wix[l] = W[i3], batch.wiy[l] = W[i3 + 1], batch.wiz[l] = W[i3 + 2];
+      batch.wjx[l] = W[j3], batch.wjy[l] = W[j3 + 1], batch.wjz[l] = W[j3 + 2];
+      if (!same_grains_) {
+        batch.Ri[l] = Rad[i], batch.Rj[l] = Rad[j];
+        batch.mi[l] = Mass[i], batch.mj[l] = Mass[j];
+      }
+      batch.frozen_i[l] = static_cast<double>(Flags[i] & kFrozen);
+      batch.frozen_j[l] = static_cast<double>(Flags[j] & kFrozen);
+      if (!uniform_) batch.set_constants(l, mt_.pair(s_.species[i], s_.species[j]));
+      image_lanes[n_image] = l;
+      n_image += (c & kImagePair) != 0;
+      lane_i_[l] = static_cast<std::int32_t>(i);
+      lane_j_[l] = static_cast<std::int32_t>(j);
+      lane_k_[l] = k;
+      lane_slot_[l] = sl;
+      lane_stale_[l] = stale;
+    }
+    // Pairs through a periodic image: j at its image relative to i.
+    for (int q = 0; q < n_image; ++q) {
+      const int l = image_lanes[q];
+      const Vec3 xj = partner_position(s_, lane_i_[l], lane_j_[l], d_);
+      const Vec3& xi = s_.x[lane_i_[l]];
+      batch.dx[l] = xi[0] - xj[0], batch.dy[l] = xi[1] - xj[1], batch.dz[l] = xi[2] - xj[2];
+    }
+  }
+
+  // The evaluated lanes back, in list order: histories, forces and torques of the touching ones.
+  SID_HOT_INLINE void add_lanes(int lanes) {
+    double* __restrict const F = s_.f.data()->data();
+    double* __restrict const T = s_.t.data()->data();
+    const std::size_t n_owned = s_.n_owned();
+    const PairBatch& batch = batch_;
+    for (int l = 0; l < lanes; ++l) {
+      if (!batch.touch[l]) continue;
+      const std::size_t i = lane_i_[l], j = lane_j_[l];
+      // Counted once over all copies of a contact: by the copy whose lower-id grain is owned here.
+      const std::size_t owned_lo = i < n_owned;
+      stale_springs_ += lane_stale_[l] & owned_lo;
+      contacts_ += owned_lo;
+      std::uint32_t sl = lane_slot_[l];
+      if (sl == NeighborList::kNoSlot) {
+        nl_.entries[lane_k_[l]].slot = sl = nl_.new_slot(lane_history(batch, l));
+      } else if (update_) {
+        nl_.histories[sl] = lane_history(batch, l);
+      }
+      nl_.touched_pass[sl] = pass_;
+      const Vec3 f(batch.fx[l], batch.fy[l], batch.fz[l]);
+      Eigen::Map<Vec3>(F + 3 * i) += f;
+      Eigen::Map<Vec3>(F + 3 * j) -= f;
+      Eigen::Map<Vec3>(T + 3 * i) += Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
+      Eigen::Map<Vec3>(T + 3 * j) += Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]);
+      if constexpr (Sink::kRecords)
+        sink_.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), f,
+                   Vec3(batch.dx[l], batch.dy[l], batch.dz[l]), batch.normal_force[l], batch.overlap[l]});
+    }
+  }
+
+  void run_scalar(std::size_t c0, int lanes) {
+    ContactOutput out;
+    for (int l = 0; l < lanes; ++l) {
+      const std::uint32_t k = cand_[c0 + l] & ~kImagePair;
+      const auto [i, j] = oriented_pair(nl_, k, cand_row_[c0 + l]);
+      std::uint32_t sl = nl_.entries[k].slot;
+      ContactHistory fresh;
+      bool stale = false;
+      ContactHistory* h =
+          sl != NeighborList::kNoSlot ? &current_history(nl_, sl, pass_, mode_, stale) : &fresh;
+      if (!canonical_contact(s_, i, j, d_, mt_, dt_, update_, *h, out)) continue;
+      const std::size_t owned_lo = i < s_.n_owned();
+      stale_springs_ += stale & owned_lo;
+      if (sl == NeighborList::kNoSlot) nl_.entries[k].slot = sl = nl_.new_slot(fresh);
+      nl_.touched_pass[sl] = pass_;
+      s_.f[i] += out.force_i;
+      s_.f[j] -= out.force_i;
+      s_.t[i] += out.torque_i;
+      s_.t[j] += out.torque_j;
+      contacts_ += owned_lo;
+      if constexpr (Sink::kRecords)
+        sink_.add({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), out.force_i,
+                   branch_of(s_, i, j, d_), out.normal_force, out.overlap});
+    }
+  }
+
+  ParticleStore& s_;
+  NeighborList& nl_;
+  const Domain& d_;
+  const MaterialTable& mt_;
+  Sink& sink_;
+  const double dt_;
+  const bool update_;
+  const HistoryMode mode_;
+  const bool torsion_;
+  const std::uint32_t pass_;
+  const PairConstants* const uniform_;
+  const bool same_grains_;
+  std::vector<std::uint32_t>& cand_;
+  std::vector<std::int32_t>& cand_row_;
+  std::size_t nc_ = 0;  // pending candidates in cand_ / cand_row_
+  PairBatch batch_;
+  std::int32_t lane_i_[kPairBatch], lane_j_[kPairBatch];
+  std::uint32_t lane_k_[kPairBatch], lane_slot_[kPairBatch];
+  bool lane_stale_[kPairBatch];
+  std::size_t stale_springs_ = 0, contacts_ = 0;
+};
+
+}  // namespace
+
+template <class Sink>
+void compute_pair_forces(ParticleStore& s, NeighborList& nl, const Domain& d, const MaterialTable& mt,
+                         double dt, bool update, ForcePassStats& st, Sink& sink) {
+  PairPass<Sink>(s, nl, d, mt, dt, update, sink).run(st);
 }
 template void compute_pair_forces(ParticleStore&, NeighborList&, const Domain&, const MaterialTable&, double,
                                   bool, ForcePassStats&, NoContacts&);
