@@ -38,7 +38,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
   grid = g;
   this->skin = skin;
   const std::size_t n = s.size();
-  if (n > kIndexMask) throw std::length_error("neighbor list: more than 2^30 particles on one rank");
+  if (n > kIndexMask) throw std::length_error("neighbor list: more than 2^26 particles on one rank");
   const std::int64_t nc = g.count();
   // Bin every non-mover particle at its image position: counting sort by cell, then by id inside a cell.
   std::vector<std::int64_t> cell(n, -1);
@@ -63,10 +63,14 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
         std::swap(binned[p], binned[p - 1]);
 
   same_grains = !binned.empty();
+  min_radius = 0;
   if (same_grains) {
-    grain_radius = s.radius[binned[0]];
+    grain_radius = min_radius = s.radius[binned[0]];
     grain_mass = s.mass[binned[0]];
-    for (const std::int32_t i : binned) same_grains &= s.radius[i] == grain_radius && s.mass[i] == grain_mass;
+    for (const std::int32_t i : binned) {
+      same_grains &= s.radius[i] == grain_radius && s.mass[i] == grain_mass;
+      min_radius = std::min(min_radius, s.radius[i]);
+    }
   }
   // Contiguous copies in binned order for the stencil scan.
   const std::size_t nb = binned.size();
@@ -74,15 +78,14 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
     Vec3 x;
     double r;
     std::int64_t id;
-    std::uint32_t img;
+    ImageCode img;
     bool owned, frozen;
   };
   std::vector<Binned> bp(nb);
   const std::size_t n_owned = s.n_owned();
   for (std::size_t q = 0; q < nb; ++q) {
     const std::int32_t i = binned[q];
-    bp[q] = {pos[i],     s.radius[i], s.id[i], s.img[i].packed(), static_cast<std::size_t>(i) < n_owned,
-             s.frozen(i)};
+    bp[q] = {pos[i], s.radius[i], s.id[i], s.img[i], static_cast<std::size_t>(i) < n_owned, s.frozen(i)};
   }
   // Half stencil in ascending linear index: own cell (later entries only), then 13 cells after it.
   row_particle.assign(binned.begin(), binned.end());
@@ -133,7 +136,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
               const bool keep =
                   (A.owned | B.owned) & !(A.frozen & B.frozen) & ((A.x - B.x).squaredNorm() < cut * cut);
               out[np] = {static_cast<std::uint32_t>(binned[q]) | (B.id < A.id ? kLowerId : 0u) |
-                             (B.img != A.img ? kImagePartner : 0u),
+                             (B.img != A.img ? image_shift_code(A.img, B.img) << kShiftShift : 0u),
                          kNoSlot};
               np += keep;
             }

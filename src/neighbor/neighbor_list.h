@@ -29,6 +29,25 @@ struct TrackedHistory {
   std::uint32_t last_pass = 0;
 };
 
+// The shift code of an entry: partner image code b seen from row grain a, one base-3 digit per axis
+// (0 none, 1 one period up, 2 one period down). A listed pair holds an owned grain (code 0), so each
+// difference is -1, 0 or +1.
+inline std::uint32_t image_shift_code(const ImageCode& a, const ImageCode& b) {
+  std::uint32_t code = 0;
+  for (int ax = 2; ax >= 0; --ax) code = 3 * code + static_cast<std::uint32_t>((b[ax] - a[ax] + 3) % 3);
+  return code;
+}
+
+// Per shift code, the offset (x, y, z, 0) that places the partner at its image in the row grain's frame.
+struct ImageShifts {
+  alignas(32) double offset[32][4] = {};
+  explicit ImageShifts(const Domain& d) {
+    for (int code = 0; code < 27; ++code)
+      for (int ax = 0, c = code; ax < 3; ++ax, c /= 3)
+        offset[code][ax] = c % 3 == 0 ? 0.0 : c % 3 == 1 ? d.length(ax) : -d.length(ax);
+  }
+};
+
 class NeighborList {
  public:
   // Rows and entries.
@@ -48,11 +67,14 @@ class NeighborList {
   // them per pair. Radius and mass do not change between builds (they are copied into ghosts at a build).
   bool same_grains = false;
   double grain_radius = 0, grain_mass = 0;
+  double min_radius = 0;  // of the listed grains
   static constexpr std::uint32_t kLowerId = 0x80000000u;
-  // Set when the two grains are seen through a periodic image of one another (their image codes differ;
-  // fixed between builds), so the force pass's scan need not load the codes.
-  static constexpr std::uint32_t kImagePartner = 0x40000000u;
-  static constexpr std::uint32_t kIndexMask = 0x3fffffffu;  // the partner's index: at most 2^30 per rank
+  // Bits 26-30: the periodic image under which the row grain sees its partner (their image codes differ;
+  // fixed between builds), so the force pass's scan places the partner without loading the codes. The code
+  // is sum over axes of 3^a * (img_partner - img_row mod 3); 0 is no image (image_shift_code()).
+  static constexpr int kShiftShift = 26;
+  static constexpr std::uint32_t kShiftMask = 0x7c000000u;
+  static constexpr std::uint32_t kIndexMask = 0x03ffffffu;  // the partner's index: at most 2^26 per rank
   std::int32_t partner_index(std::size_t k) const {
     return static_cast<std::int32_t>(entries[k].partner & kIndexMask);
   }
@@ -109,9 +131,15 @@ class NeighborList {
         touched_pass[entries[k].slot] = touched ? pass : 0;
       }
   }
-  // Work arrays of the force loop (kept to avoid reallocation every step).
-  std::vector<std::uint32_t> scratch_entry;
-  std::vector<std::int32_t> scratch_row;
+  // A candidate of the force pass: its entry index (with a flag bit), its row grain and a copy of the
+  // entry, so the pass's gather does not wait on reloading it.
+  struct Candidate {
+    std::uint32_t entry;
+    std::int32_t row;
+    Entry pair;
+  };
+  // Work array of the force loop (kept to avoid reallocation every step).
+  std::vector<Candidate> scratch_candidates;
 
  private:
   // build()'s last phase: the saved histories into the new entries (pos: the binned image positions).

@@ -5,6 +5,7 @@
 #include "neighbor/periodic_images.h"
 #include "physics/contact_batch.h"
 #include "physics/contact_law.h"
+#include "physics/lane_rows.h"
 
 namespace sid {
 
@@ -29,8 +30,22 @@ SID_HOT_INLINE Vec3 partner_position(const ParticleStore& s, std::size_t i, std:
 
 // Marks a candidate (a Verlet entry index) whose partner is seen through a periodic image.
 constexpr std::uint32_t kImagePair = 0x80000000u;
-// The candidate scan keeps pairs up to this factor above the touching distance squared (a few ulps).
-constexpr double kScanMargin = 1.0 + 1e-12;
+// The candidate scan keeps pairs up to this factor above the touching distance squared. It places an
+// image partner in the row grain's frame, the kernel in the lower-id grain's: the two differ by a few ulps
+// of the periodic coordinates, at most 8e-16 (|x| + L) / (R_i + R_j) relative, which this covers while that
+// ratio is below kScanRange (image_scan_is_exact).
+constexpr double kScanMargin = 1.0 + 1e-9;
+constexpr double kScanRange = 1e6;
+
+// Whether the scan's test of image pairs keeps every pair the kernel may count: the periodic coordinates
+// (positions drift a skin out of the box between builds) are small enough against the grains.
+bool image_scan_is_exact(const Domain& d, double skin, double min_radius) {
+  for (int a = 0; a < 3; ++a) {
+    const double extent = std::max(std::abs(d.lo[a]), std::abs(d.hi[a])) + d.length(a) + skin;
+    if (d.periodic[a] && !(extent < kScanRange * 2.0 * min_radius)) return false;
+  }
+  return true;
+}
 
 // Canonical contact of particles i (lower id) and j: j is placed at its image relative to i, so every
 // copy of this contact (periodic duplicate, other rank) computes the same bits.
@@ -74,10 +89,8 @@ SID_HOT_INLINE void for_each_mover_partner(const ParticleStore& s, const Neighbo
       }
 }
 
-// Entry k of row particle a as a contact: (i, j) with i the lower global id.
-SID_HOT_INLINE std::pair<std::size_t, std::size_t> oriented_pair(const NeighborList& nl, std::uint32_t k,
-                                                                 std::int32_t a) {
-  const std::uint32_t e = nl.entries[k].partner;
+// The Verlet entry e (its partner field) of row particle a as a contact: (i, j) with i the lower global id.
+SID_HOT_INLINE std::pair<std::size_t, std::size_t> oriented_pair(std::uint32_t e, std::int32_t a) {
   const std::size_t b = e & NeighborList::kIndexMask;
   return (e & NeighborList::kLowerId) ? std::pair<std::size_t, std::size_t>{b, a}
                                       : std::pair<std::size_t, std::size_t>{a, b};
@@ -187,10 +200,10 @@ class PairPass {
         pass_(++nl.pass),
         uniform_(uniform_constants(mt)),
         same_grains_(nl.same_grains),
-        cand_(nl.scratch_entry),
-        cand_row_(nl.scratch_row) {
+        shifts_(d),
+        keep_images_(!image_scan_is_exact(d, nl.skin, nl.min_radius)),
+        cand_(nl.scratch_candidates) {
     cand_.resize(nl.longest_row + kPendingCandidates);
-    cand_row_.resize(nl.longest_row + kPendingCandidates);
     if (same_grains_) batch_.set_grains(nl.grain_radius, nl.grain_mass);
   }
 
@@ -228,22 +241,18 @@ class PairPass {
       for (std::int32_t k = nl_.row_start[r]; k < nl_.row_start[r + 1]; ++k) {
         const std::uint32_t e = E[k].partner;
         const std::size_t b = e & NeighborList::kIndexMask;
-        const double dx = xa0 - X[3 * b], dy = xa1 - X[3 * b + 1], dz = xa2 - X[3 * b + 2];
+        const double* const sh = shifts_.offset[(e & NeighborList::kShiftMask) >> NeighborList::kShiftShift];
+        const double dx = xa0 - (X[3 * b] + sh[0]), dy = xa1 - (X[3 * b + 1] + sh[1]),
+                     dz = xa2 - (X[3 * b + 2] + sh[2]);
         // The kernel's touch test decides; the margin keeps every pair it could count despite rounding.
         double cut2 = same_cut2;
         if constexpr (!kSameGrains) {
           const double rs = ra + Rad[b];
           cut2 = rs * rs * kScanMargin;
         }
-        bool maybe = dx * dx + dy * dy + dz * dz < cut2;
-        const bool image = (e & NeighborList::kImagePartner) != 0;
-        if (image)
-            [[unlikely]] {  // the partner's image relative to the lower-id grain, as the kernel places it
-          const auto [i, j] = oriented_pair(nl_, static_cast<std::uint32_t>(k), a);
-          maybe = (s_.x[i] - partner_position(s_, i, j, d_)).squaredNorm() < cut2;
-        }
-        cand_[nc_] = static_cast<std::uint32_t>(k) | (image ? kImagePair : 0u);
-        cand_row_[nc_] = a;
+        const bool image = (e & NeighborList::kShiftMask) != 0;
+        const bool maybe = (dx * dx + dy * dy + dz * dz < cut2) | (image & keep_images_);
+        cand_[nc_] = {static_cast<std::uint32_t>(k) | (image ? kImagePair : 0u), a, E[k]};
         nc_ += maybe;
       }
       if (nc_ >= kPendingCandidates) drain(false);
@@ -260,7 +269,6 @@ class PairPass {
     }
     for (std::size_t q = c0; q < nc_; ++q) {
       cand_[q - c0] = cand_[q];
-      cand_row_[q - c0] = cand_row_[q];
     }
     nc_ -= c0;
   }
@@ -282,33 +290,25 @@ class PairPass {
   // The state of the contacts cand[c0, c0 + lanes) into the lanes: i the lower id, j at its image
   // relative to i (the same arithmetic for every copy of the contact, so every rank computes the same bits).
   SID_HOT_INLINE void fill_lanes(std::size_t c0, int lanes) {
-    // Raw views of the store (Vec3 is three contiguous doubles), local so they stay in registers.
     const double* __restrict const X = s_.x.data()->data();
     const double* __restrict const V = s_.v.data()->data();
     const double* __restrict const W = s_.w.data()->data();
     const double* __restrict const Rad = s_.radius.data();
     const double* __restrict const Mass = s_.mass.data();
     const std::uint8_t* __restrict const Flags = s_.flags.data();
+    const std::size_t n = s_.size();
     PairBatch& batch = batch_;
     int image_lanes[kPairBatch], n_image = 0;
+    // Per lane: the pair, its history, flags and constants.
     for (int l = 0; l < lanes; ++l) {
-      const std::uint32_t c = cand_[c0 + l];
+      const NeighborList::Candidate& cd = cand_[c0 + l];
+      const std::uint32_t c = cd.entry;
       const std::uint32_t k = c & ~kImagePair;
-      const auto [i, j] = oriented_pair(nl_, k, cand_row_[c0 + l]);
-      const std::uint32_t sl = nl_.entries[k].slot;
+      const auto [i, j] = oriented_pair(cd.pair.partner, cd.row);
+      const std::uint32_t sl = cd.pair.slot;
       bool stale = false;
-      if (sl != NeighborList::kNoSlot) {
-        const ContactHistory& h = current_history(nl_, sl, pass_, mode_, stale);
-        batch.xi0[l] = h.xi[0], batch.xi1[l] = h.xi[1], batch.xi2[l] = h.xi[2];
-        batch.mh0[l] = h.Mh[0], batch.mh1[l] = h.Mh[1], batch.mh2[l] = h.Mh[2];
-      } else {
-        batch.xi0[l] = batch.xi1[l] = batch.xi2[l] = batch.mh0[l] = batch.mh1[l] = batch.mh2[l] = 0.0;
-      }
-      const std::size_t i3 = 3 * i, j3 = 3 * j;
-      batch.dx[l] = X[i3] - X[j3], batch.dy[l] = X[i3 + 1] - X[j3 + 1], batch.dz[l] = X[i3 + 2] - X[j3 + 2];
-      batch.vx[l] = V[i3] - V[j3], batch.vy[l] = V[i3 + 1] - V[j3 + 1], batch.vz[l] = V[i3 + 2] - V[j3 + 2];
-      batch.wix[l] = W[i3], batch.wiy[l] = W[i3 + 1], batch.wiz[l] = W[i3 + 2];
-      batch.wjx[l] = W[j3], batch.wjy[l] = W[j3 + 1], batch.wjz[l] = W[j3 + 2];
+      lane_history_[l] =
+          sl != NeighborList::kNoSlot ? current_history(nl_, sl, pass_, mode_, stale).xi.data() : kNoHistory;
       if (!same_grains_) {
         batch.Ri[l] = Rad[i], batch.Rj[l] = Rad[j];
         batch.mi[l] = Mass[i], batch.mj[l] = Mass[j];
@@ -323,6 +323,35 @@ class PairPass {
       lane_k_[l] = k;
       lane_slot_[l] = sl;
       lane_stale_[l] = stale;
+    }
+    // The lanes past the last of a partial group copy lane 0 (pad() then overwrites them).
+    const int filled = (lanes + 3) & ~3;
+    for (int l = lanes; l < filled; ++l) {
+      lane_i_[l] = lane_i_[0];
+      lane_j_[l] = lane_j_[0];
+      lane_history_[l] = kNoHistory;
+    }
+    // Kinematics and histories four lanes at a time: rows of the store transposed into the lanes.
+    for (int l = 0; l < filled; l += 4) {
+      const std::size_t i0 = lane_i_[l], i1 = lane_i_[l + 1], i2 = lane_i_[l + 2], i3 = lane_i_[l + 3];
+      const std::size_t j0 = lane_j_[l], j1 = lane_j_[l + 1], j2 = lane_j_[l + 2], j3 = lane_j_[l + 3];
+      rows_to_columns3(vec3_row(X, i0, n) - vec3_row(X, j0, n), vec3_row(X, i1, n) - vec3_row(X, j1, n),
+                       vec3_row(X, i2, n) - vec3_row(X, j2, n), vec3_row(X, i3, n) - vec3_row(X, j3, n),
+                       batch.dx + l, batch.dy + l, batch.dz + l);
+      rows_to_columns3(vec3_row(V, i0, n) - vec3_row(V, j0, n), vec3_row(V, i1, n) - vec3_row(V, j1, n),
+                       vec3_row(V, i2, n) - vec3_row(V, j2, n), vec3_row(V, i3, n) - vec3_row(V, j3, n),
+                       batch.vx + l, batch.vy + l, batch.vz + l);
+      rows_to_columns3(vec3_row(W, i0, n), vec3_row(W, i1, n), vec3_row(W, i2, n), vec3_row(W, i3, n),
+                       batch.wix + l, batch.wiy + l, batch.wiz + l);
+      rows_to_columns3(vec3_row(W, j0, n), vec3_row(W, j1, n), vec3_row(W, j2, n), vec3_row(W, j3, n),
+                       batch.wjx + l, batch.wjy + l, batch.wjz + l);
+      // A history is six doubles (xi, Mh): rows (xi, Mh0) and (xi2, Mh), both inside it.
+      const double *h0 = lane_history_[l], *h1 = lane_history_[l + 1], *h2 = lane_history_[l + 2],
+                   *h3 = lane_history_[l + 3];
+      rows_to_columns3(load_quad(h0), load_quad(h1), load_quad(h2), load_quad(h3), batch.xi0 + l,
+                       batch.xi1 + l, batch.xi2 + l);
+      rows_to_columns3_high(load_quad(h0 + 2), load_quad(h1 + 2), load_quad(h2 + 2), load_quad(h3 + 2),
+                            batch.mh0 + l, batch.mh1 + l, batch.mh2 + l);
     }
     // Pairs through a periodic image: j at its image relative to i.
     for (int q = 0; q < n_image; ++q) {
@@ -367,8 +396,9 @@ class PairPass {
   void run_scalar(std::size_t c0, int lanes) {
     ContactOutput out;
     for (int l = 0; l < lanes; ++l) {
-      const std::uint32_t k = cand_[c0 + l] & ~kImagePair;
-      const auto [i, j] = oriented_pair(nl_, k, cand_row_[c0 + l]);
+      const NeighborList::Candidate& cd = cand_[c0 + l];
+      const std::uint32_t k = cd.entry & ~kImagePair;
+      const auto [i, j] = oriented_pair(cd.pair.partner, cd.row);
       std::uint32_t sl = nl_.entries[k].slot;
       ContactHistory fresh;
       bool stale = false;
@@ -402,11 +432,15 @@ class PairPass {
   const std::uint32_t pass_;
   const PairConstants* const uniform_;
   const bool same_grains_;
-  std::vector<std::uint32_t>& cand_;
-  std::vector<std::int32_t>& cand_row_;
-  std::size_t nc_ = 0;  // pending candidates in cand_ / cand_row_
+  const ImageShifts shifts_;
+  const bool keep_images_;  // keep every image pair as a candidate (the scan's test is not exact enough)
+  std::vector<NeighborList::Candidate>& cand_;
+  std::size_t nc_ = 0;  // pending candidates in cand_
   PairBatch batch_;
+  // A zero history for the lanes without a slot (six doubles, as ContactHistory).
+  static constexpr double kNoHistory[6] = {0, 0, 0, 0, 0, 0};
   std::int32_t lane_i_[kPairBatch], lane_j_[kPairBatch];
+  const double* lane_history_[kPairBatch];
   std::uint32_t lane_k_[kPairBatch], lane_slot_[kPairBatch];
   bool lane_stale_[kPairBatch];
   std::size_t stale_springs_ = 0, contacts_ = 0;
