@@ -278,12 +278,26 @@ class PairPass {
   // order.
   void run_lanes(std::size_t c0, int lanes) {
     if constexpr (kBatchedPairs) {
+      prefetch_histories(c0 + kPairBatch, c0 + 2 * kPairBatch);
       fill_lanes(c0, lanes);
       if (lanes < kPairBatch) batch_.pad(lanes, same_grains_);
       evaluate_batch(batch_, uniform_, torsion_, update_, dt_);
       add_lanes(lanes);
     } else {
       run_scalar(c0, lanes);
+    }
+  }
+
+  // The histories of the candidates [q0, q1) (those pending) towards the cache: the next batch's.
+  SID_HOT_INLINE void prefetch_histories(std::size_t q0, std::size_t q1) {
+    q1 = std::min(q1, nc_);
+    const ContactHistory* const H = nl_.histories.data();
+    const std::uint32_t* const P = nl_.touched_pass.data();
+    for (std::size_t q = q0; q < q1; ++q) {
+      const std::uint32_t sl = cand_[q].pair.slot;
+      if (sl == NeighborList::kNoSlot) continue;
+      __builtin_prefetch(H + sl);
+      __builtin_prefetch(P + sl);
     }
   }
 
