@@ -489,6 +489,7 @@ void read_prepare(const toml::table& root, const std::string& path, const std::f
     p.settle_mean_kinetic = r.non_negative("settle_mean_kinetic", 0);
     p.settle_unbalanced = r.non_negative("settle_unbalanced", 0);
     p.fill_unbalanced = r.non_negative("fill_unbalanced", 0);
+    p.relax_unbalanced = r.non_negative("relax_unbalanced", 0);
     p.settle_damping_time = r.non_negative("settle_damping_time", -1);
     if (auto m = r.integer("max_steps")) {
       if (*m < 1) r.fail("max_steps", "must be >= 1");

@@ -179,9 +179,10 @@ const std::vector<SchemaEntry>& config_schema() {
         {"prepare", "settle_unbalanced", "float", "-", "0.02",
          "settled when sum |F_net| / sum m g of the free grains is below this (static balance)"},
         {"prepare", "fill_unbalanced", "float", "-", "0.1",
-         "the fill (and a resettle's relax) ends, landed and damped, when sum |F_net| / sum m g is below "
-         "this "
-         "(at rest before the final material locks the bed)"},
+         "the fill ends, landed and damped, when sum |F_net| / sum m g is below this (at rest before the "
+         "final material locks the bed)"},
+        {"prepare", "relax_unbalanced", "float", "-", "settle_unbalanced",
+         "a resettle's relax (damped, at the fill friction) ends when sum |F_net| / sum m g is below this"},
         {"prepare", "settle_damping_time", "float", "s", "H / c0(H)",
          "once landed: viscous damping F -= gamma v with gamma = m / this (largest grain; 0 = off); unset: "
          "the bed height over the paper's sound speed at the floor (eq. 5)"},

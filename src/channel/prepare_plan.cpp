@@ -64,6 +64,9 @@ PreparePlan plan_preparation(const PrepareSpec& P, const std::vector<Species>& s
   p.ke_tol = P.settle_mean_kinetic > 0 ? P.settle_mean_kinetic : 1e-4 * m_ref * g * r_max;
   p.unbalanced_tol = P.settle_unbalanced > 0 ? P.settle_unbalanced : 0.02;
   p.fill_unbalanced_tol = P.fill_unbalanced > 0 ? P.fill_unbalanced : 0.1;
+  // The relax must end at rest, not at the fill's looser balance: a swapped bed still sinking into its new
+  // overlaps is otherwise locked by the final friction with part of its weight on the end walls (issue 13).
+  p.relax_unbalanced_tol = P.relax_unbalanced > 0 ? P.relax_unbalanced : p.unbalanced_tol;
   const double tau_damp =
       P.settle_damping_time >= 0 ? P.settle_damping_time : rest_damping_time(P, species.front(), p.height, g);
   p.gamma = tau_damp > 0 ? m_ref / tau_damp : 0.0;

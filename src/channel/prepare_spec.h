@@ -42,6 +42,7 @@ struct PrepareSpec {
   double settle_mean_kinetic = 0;
   double settle_unbalanced = 0;     // sum |F_net| / sum m g of the free grains (static balance); 0 = 0.02
   double fill_unbalanced = 0;       // the fill ends in this static balance (sum |F_net| / sum m g); 0 = 0.1
+  double relax_unbalanced = 0;      // a resettle's relax ends in this balance; 0 = the settle's
   double settle_damping_time = -1;  // m / gamma of the rest stages' viscous damping (s); -1 = H / c0, 0 = off
   std::uint64_t max_steps = 400000;  // fill + settle, per stage; reaching it is an error
   double floor_raft = 0;             // frozen floor layer thickness above the floor (m); 0 = 1.6 R

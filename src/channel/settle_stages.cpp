@@ -133,7 +133,7 @@ bool RelaxStage::done(Simulation& sim) {
   steps_ += plan_.fill_block;
   const GlobalSettle gs = global_settle(sim, comm_, plan_.v_tol);
   if (log_) log_("relax", gs);
-  if (steps_ >= 3 * plan_.fill_block && gs.unbalanced < plan_.fill_unbalanced_tol) return true;
+  if (steps_ >= 3 * plan_.fill_block && gs.unbalanced < plan_.relax_unbalanced_tol) return true;
   if (steps_ >= plan_.max_steps)
     throw CollectiveError(
         "the swapped bed did not come to rest at its fill friction within [prepare] "

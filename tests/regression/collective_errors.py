@@ -43,7 +43,7 @@ sid("prepare", write("bed.toml", small), "-q", ranks=2)
 stiff = '[[species]]\nname = "stiff"\nyoungs_modulus = 5e7\n[prepare]\nfrom = "bed/bed.h5"\n'
 p = sid("prepare", write("relax.toml", stiff + "max_steps = 100\n"), "-q", ranks=2, check_rc=False)
 once("relax beyond max_steps on 2 ranks", p, 1, "the swapped bed did not come to rest at its fill friction")
-p = sid("prepare", write("settle.toml", stiff + "max_steps = 4000\nfill_unbalanced = 10\nsettle_unbalanced = 1e-12\n"),
+p = sid("prepare", write("settle.toml", stiff + "max_steps = 4000\nrelax_unbalanced = 10\nsettle_unbalanced = 1e-12\n"),
         "-q", ranks=2, check_rc=False)
 once("settle beyond max_steps on 2 ranks", p, 1, "the bed did not settle within [prepare] max_steps")
 # Bad input: every rank parses the same config and fails alike.

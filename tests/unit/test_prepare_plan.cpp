@@ -73,3 +73,17 @@ TEST(PreparePlan, RestDampingTimeIsTheBedHeightOverTheFloorSoundSpeed) {
   P.settle_damping_time = -1;
   EXPECT_NEAR(m / b.plan(P, 0, 0.0).gamma, 0.01, 1e-15);
 }
+
+TEST(PreparePlan, ResettleRelaxEndsAtTheSettlesBalance) {
+  // The relax ends at rest (the settle's balance), not at the fill's looser one: a swapped bed still sinking
+  // into its new overlaps would be locked by the final friction (docs/preparation.md).
+  const Bed b;
+  PrepareSpec P;
+  P.from = "bed.h5";
+  EXPECT_EQ(b.plan(P).relax_unbalanced_tol, 0.02);
+  EXPECT_EQ(b.plan(P).fill_unbalanced_tol, 0.1);
+  P.settle_unbalanced = 0.01;
+  EXPECT_EQ(b.plan(P).relax_unbalanced_tol, 0.01);
+  P.relax_unbalanced = 0.05;
+  EXPECT_EQ(b.plan(P).relax_unbalanced_tol, 0.05);
+}
