@@ -134,8 +134,11 @@ ratio = med["sid"] / med["liggghts"] if med["liggghts"] else 0.0
 ratio_cpu = med["sid_cpu"] / med["liggghts_cpu"] if med["liggghts_cpu"] and med["sid_cpu"] else 0.0
 # LIGGGHTS 3.8.0 prints no "% CPU use" line on one rank: no CPU-second ratio then, rather than a 0.
 per_cpu = f"{ratio_cpu:.2f}" if ratio_cpu else "n/a, LIGGGHTS logged no CPU use"
-print(f"median: LIGGGHTS {med['liggghts'] / 1e6:.3f} M particle-steps/s, sid {med['sid'] / 1e6:.3f} M; ratio "
-      f"sid/LIGGGHTS = {ratio:.2f} (per CPU second: {per_cpu}); max RSS sid {med['sid_rss_kB'] / 1e3:.0f} MB, "
-      f"LIGGGHTS {med['liggghts_rss_kB'] / 1e3:.0f} MB")
+if a.sid_only:  # no LIGGGHTS runs: no ratio to print
+    print(f"median: sid {med['sid'] / 1e6:.3f} M particle-steps/s; max RSS sid {med['sid_rss_kB'] / 1e3:.0f} MB")
+else:
+    print(f"median: LIGGGHTS {med['liggghts'] / 1e6:.3f} M particle-steps/s, sid {med['sid'] / 1e6:.3f} M; ratio "
+          f"sid/LIGGGHTS = {ratio:.2f} (per CPU second: {per_cpu}); max RSS sid {med['sid_rss_kB'] / 1e3:.0f} MB, "
+          f"LIGGGHTS {med['liggghts_rss_kB'] / 1e3:.0f} MB")
 json.dump(dict(runs, bed=bed, particles=n, steps=a.steps, ranks=a.np, wave_speed=a.wave, ratio=ratio,
                ratio_cpu=ratio_cpu, medians=med), open(os.path.join(a.out, "bench.json"), "w"), indent=2)
