@@ -349,23 +349,23 @@ class PairPass {
     for (int l = 0; l < filled; l += 4) {
       const std::size_t i0 = lane_i_[l], i1 = lane_i_[l + 1], i2 = lane_i_[l + 2], i3 = lane_i_[l + 3];
       const std::size_t j0 = lane_j_[l], j1 = lane_j_[l + 1], j2 = lane_j_[l + 2], j3 = lane_j_[l + 3];
-      rows_to_columns3(vec3_row(X, i0, n) - vec3_row(X, j0, n), vec3_row(X, i1, n) - vec3_row(X, j1, n),
-                       vec3_row(X, i2, n) - vec3_row(X, j2, n), vec3_row(X, i3, n) - vec3_row(X, j3, n),
-                       batch.dx + l, batch.dy + l, batch.dz + l);
-      rows_to_columns3(vec3_row(V, i0, n) - vec3_row(V, j0, n), vec3_row(V, i1, n) - vec3_row(V, j1, n),
-                       vec3_row(V, i2, n) - vec3_row(V, j2, n), vec3_row(V, i3, n) - vec3_row(V, j3, n),
-                       batch.vx + l, batch.vy + l, batch.vz + l);
-      rows_to_columns3(vec3_row(W, i0, n), vec3_row(W, i1, n), vec3_row(W, i2, n), vec3_row(W, i3, n),
-                       batch.wix + l, batch.wiy + l, batch.wiz + l);
-      rows_to_columns3(vec3_row(W, j0, n), vec3_row(W, j1, n), vec3_row(W, j2, n), vec3_row(W, j3, n),
-                       batch.wjx + l, batch.wjy + l, batch.wjz + l);
+      rows_to_columns3<0>(vec3_row(X, i0, n) - vec3_row(X, j0, n), vec3_row(X, i1, n) - vec3_row(X, j1, n),
+                          vec3_row(X, i2, n) - vec3_row(X, j2, n), vec3_row(X, i3, n) - vec3_row(X, j3, n),
+                          batch.dx + l, batch.dy + l, batch.dz + l);
+      rows_to_columns3<0>(vec3_row(V, i0, n) - vec3_row(V, j0, n), vec3_row(V, i1, n) - vec3_row(V, j1, n),
+                          vec3_row(V, i2, n) - vec3_row(V, j2, n), vec3_row(V, i3, n) - vec3_row(V, j3, n),
+                          batch.vx + l, batch.vy + l, batch.vz + l);
+      rows_to_columns3<0>(vec3_row(W, i0, n), vec3_row(W, i1, n), vec3_row(W, i2, n), vec3_row(W, i3, n),
+                          batch.wix + l, batch.wiy + l, batch.wiz + l);
+      rows_to_columns3<0>(vec3_row(W, j0, n), vec3_row(W, j1, n), vec3_row(W, j2, n), vec3_row(W, j3, n),
+                          batch.wjx + l, batch.wjy + l, batch.wjz + l);
       // A history is six doubles (xi, Mh): rows (xi, Mh0) and (xi2, Mh), both inside it.
       const double *h0 = lane_history_[l], *h1 = lane_history_[l + 1], *h2 = lane_history_[l + 2],
                    *h3 = lane_history_[l + 3];
-      rows_to_columns3(load_quad(h0), load_quad(h1), load_quad(h2), load_quad(h3), batch.xi0 + l,
-                       batch.xi1 + l, batch.xi2 + l);
-      rows_to_columns3_high(load_quad(h0 + 2), load_quad(h1 + 2), load_quad(h2 + 2), load_quad(h3 + 2),
-                            batch.mh0 + l, batch.mh1 + l, batch.mh2 + l);
+      rows_to_columns3<0>(load_quad(h0), load_quad(h1), load_quad(h2), load_quad(h3), batch.xi0 + l,
+                          batch.xi1 + l, batch.xi2 + l);
+      rows_to_columns3<1>(load_quad(h0 + 2), load_quad(h1 + 2), load_quad(h2 + 2), load_quad(h3 + 2),
+                          batch.mh0 + l, batch.mh1 + l, batch.mh2 + l);
     }
     // Pairs through a periodic image: j at its image relative to i.
     for (int q = 0; q < n_image; ++q) {
@@ -451,7 +451,8 @@ class PairPass {
   std::vector<NeighborList::Candidate>& cand_;
   std::size_t nc_ = 0;  // pending candidates in cand_
   PairBatch batch_;
-  // A zero history for the lanes without a slot (six doubles, as ContactHistory).
+  // A zero history for the lanes without a slot (six doubles, as ContactHistory: the fill reads one as such).
+  static_assert(sizeof(ContactHistory) == 6 * sizeof(double));
   static constexpr double kNoHistory[6] = {0, 0, 0, 0, 0, 0};
   std::int32_t lane_i_[kPairBatch], lane_j_[kPairBatch];
   const double* lane_history_[kPairBatch];

@@ -25,34 +25,28 @@ SID_HOT_INLINE Quad vec3_row(const double* base, std::size_t i, std::size_t n) {
   return Quad{base[3 * i], base[3 * i + 1], base[3 * i + 2], 0.0};
 }
 
-// Rows r0..r3 (one per lane) into columns: c0[0..3] = the rows' first components, c1 the second, c2 the
-// third (the fourth is dropped). The columns are 32-byte aligned (lane batches are).
-SID_HOT_INLINE void rows_to_columns3(Quad r0, Quad r1, Quad r2, Quad r3, double* c0, double* c1, double* c2) {
-  const Quad t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6);  // x0 x1 z0 z1
-  const Quad t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);  // y0 y1 . .
-  const Quad t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6);  // x2 x3 z2 z3
-  const Quad t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);  // y2 y3 . .
-  const Quad x = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
-  const Quad y = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
-  const Quad z = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
-  std::memcpy(c0, &x, sizeof x);
-  std::memcpy(c1, &y, sizeof y);
-  std::memcpy(c2, &z, sizeof z);
+// Rows r0..r3 (one per lane) transposed: cols[k] holds component k of the four rows.
+SID_HOT_INLINE void transpose4(Quad r0, Quad r1, Quad r2, Quad r3, Quad cols[4]) {
+  const Quad t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6);  // a0 b0 a2 b2
+  const Quad t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);  // a1 b1 a3 b3
+  const Quad t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6);  // c0 d0 c2 d2
+  const Quad t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);  // c1 d1 c3 d3
+  cols[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+  cols[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+  cols[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+  cols[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
-// The same for the rows' second to fourth components (c0 gets the second).
-SID_HOT_INLINE void rows_to_columns3_high(Quad r0, Quad r1, Quad r2, Quad r3, double* c0, double* c1,
-                                          double* c2) {
-  const Quad t0 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);  // y0 y1 w0 w1
-  const Quad t1 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6);  // . . z0 z1
-  const Quad t2 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);  // y2 y3 w2 w3
-  const Quad t3 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6);  // . . z2 z3
-  const Quad y = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
-  const Quad z = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
-  const Quad w = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
-  std::memcpy(c0, &y, sizeof y);
-  std::memcpy(c1, &z, sizeof z);
-  std::memcpy(c2, &w, sizeof w);
+// Components First, First + 1 and First + 2 of rows r0..r3 (one per lane) into the columns c0, c1, c2 of four
+// lanes (32-byte aligned, as lane batches are). The unused component's shuffle is dead code.
+template <int First>
+SID_HOT_INLINE void rows_to_columns3(Quad r0, Quad r1, Quad r2, Quad r3, double* c0, double* c1, double* c2) {
+  static_assert(First == 0 || First == 1);
+  Quad cols[4];
+  transpose4(r0, r1, r2, r3, cols);
+  std::memcpy(c0, &cols[First], sizeof(Quad));
+  std::memcpy(c1, &cols[First + 1], sizeof(Quad));
+  std::memcpy(c2, &cols[First + 2], sizeof(Quad));
 }
 
 }  // namespace sid
