@@ -278,7 +278,7 @@ class PairPass {
   // order.
   void run_lanes(std::size_t c0, int lanes) {
     if constexpr (kBatchedPairs) {
-      prefetch_histories(c0 + kPairBatch, c0 + 2 * kPairBatch);
+      prefetch_lanes(c0 + kPairBatch, c0 + 2 * kPairBatch);
       fill_lanes(c0, lanes);
       if (lanes < kPairBatch) batch_.pad(lanes, same_grains_);
       evaluate_batch(batch_, uniform_, torsion_, update_, dt_);
@@ -288,12 +288,21 @@ class PairPass {
     }
   }
 
-  // The histories of the candidates [q0, q1) (those pending) towards the cache: the next batch's.
-  SID_HOT_INLINE void prefetch_histories(std::size_t q0, std::size_t q1) {
+  // The state of the candidates [q0, q1) (those pending) towards the cache, the next batch's: the partners'
+  // v, w, f and t (the partner is the leading edge of the list: on a bed larger than the cache, the first
+  // touch of a grain in the pass) and the histories.
+  SID_HOT_INLINE void prefetch_lanes(std::size_t q0, std::size_t q1) {
     q1 = std::min(q1, nc_);
     const ContactHistory* const H = nl_.histories.data();
     const std::uint32_t* const P = nl_.touched_pass.data();
+    const Vec3 *const V = s_.v.data(), *const W = s_.w.data();
+    const Vec3 *const F = s_.f.data(), *const T = s_.t.data();
     for (std::size_t q = q0; q < q1; ++q) {
+      const std::size_t b = cand_[q].pair.partner & NeighborList::kIndexMask;
+      __builtin_prefetch(V + b);
+      __builtin_prefetch(W + b);
+      __builtin_prefetch(F + b, 1);
+      __builtin_prefetch(T + b, 1);
       const std::uint32_t sl = cand_[q].pair.slot;
       if (sl == NeighborList::kNoSlot) continue;
       __builtin_prefetch(H + sl);
