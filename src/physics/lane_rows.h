@@ -8,6 +8,11 @@
 
 #include "physics/contact_law.h"
 
+// Builds without AVX never call these (they evaluate pairs one by one), and the helpers are always inlined,
+// so the vector ABI GCC warns about never crosses a call.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace sid {
 
 using Quad = double __attribute__((vector_size(32)));
@@ -50,3 +55,5 @@ SID_HOT_INLINE void rows_to_columns3(Quad r0, Quad r1, Quad r2, Quad r3, double*
 }
 
 }  // namespace sid
+
+#pragma GCC diagnostic pop
