@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Resettled beds against fresh pours (issue 15): a medium 72 R x 12 R x 48 R bed of the base grain is swapped to
 E = 50 MPa and, separately, to rho = 25 g/cc and resettled in its own box; each is compared with fresh pours of
-the target material on the same box, per 4 R depth bin from 2 R below the surface to 4 R above the floor:
+the target material on the same box, by depth from 2 R below the surface to 4 R above the floor:
 sigma_zz / overburden within 10 % of the value a fresh pour reaches and the mean overlap delta_0(z) within 15 %.
 "The value a fresh pour reaches" is the mean of two pours (seeds 1 and 2). The 4 R bins (~250 grains in the
 middle half) are printed, but they scatter too much to be the test: two pours of one material differ by up to
