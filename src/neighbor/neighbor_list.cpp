@@ -123,7 +123,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
           std::size_t candidates = cell_start[c0 + 1] - (r + 1);
           for (int k = 0; k < m; ++k) candidates += cell_start[ncell[k] + 1] - cell_start[ncell[k]];
           if (np + candidates > entries.size()) {
-            // Row offsets are int32 and the force pass flags candidates in bit 31 of the entry index.
+            // Row offsets are int32.
             if (np + candidates > 0x7fffffffu)
               throw std::length_error("neighbor list: more than 2^31 pairs on one rank");
             entries.resize(np + candidates);
@@ -136,7 +136,7 @@ void NeighborList::build(const ParticleStore& s, const Domain& d, const CellGrid
               const bool keep =
                   (A.owned | B.owned) & !(A.frozen & B.frozen) & ((A.x - B.x).squaredNorm() < cut * cut);
               out[np] = {static_cast<std::uint32_t>(binned[q]) | (B.id < A.id ? kLowerId : 0u) |
-                             (B.img != A.img ? image_shift_code(A.img, B.img) << kShiftShift : 0u),
+                             image_shift_code(A.img, B.img) << kShiftShift,
                          kNoSlot};
               np += keep;
             }

@@ -131,8 +131,8 @@ class NeighborList {
         touched_pass[entries[k].slot] = touched ? pass : 0;
       }
   }
-  // A candidate of the force pass: its entry index (with a flag bit), its row grain and a copy of the
-  // entry, so the pass's gather does not wait on reloading it.
+  // A candidate of the force pass: its entry index, its row grain and a copy of the entry (whose shift code
+  // says whether it is an image pair), so the pass's gather does not wait on reloading it.
   struct Candidate {
     std::uint32_t entry;
     std::int32_t row;

@@ -28,8 +28,6 @@ SID_HOT_INLINE Vec3 partner_position(const ParticleStore& s, std::size_t i, std:
   return xj;
 }
 
-// Marks a candidate (a Verlet entry index) whose partner is seen through a periodic image.
-constexpr std::uint32_t kImagePair = 0x80000000u;
 // The candidate scan keeps pairs up to this factor above the touching distance squared. It places an
 // image partner in the row grain's frame, the kernel in the lower-id grain's: the two differ by a few ulps
 // of the periodic coordinates, at most 8e-16 (|x| + L) / (R_i + R_j) relative, which this covers while that
@@ -252,7 +250,7 @@ class PairPass {
         }
         const bool image = (e & NeighborList::kShiftMask) != 0;
         const bool maybe = (dx * dx + dy * dy + dz * dz < cut2) | (image & keep_images_);
-        cand_[nc_] = {static_cast<std::uint32_t>(k) | (image ? kImagePair : 0u), a, E[k]};
+        cand_[nc_] = {static_cast<std::uint32_t>(k), a, E[k]};
         nc_ += maybe;
       }
       if (nc_ >= kPendingCandidates) drain(false);
@@ -325,8 +323,7 @@ class PairPass {
     // Per lane: the pair, its history, flags and constants.
     for (int l = 0; l < lanes; ++l) {
       const NeighborList::Candidate& cd = cand_[c0 + l];
-      const std::uint32_t c = cd.entry;
-      const std::uint32_t k = c & ~kImagePair;
+      const std::uint32_t k = cd.entry;
       const auto [i, j] = oriented_pair(cd.pair.partner, cd.row);
       const std::uint32_t sl = cd.pair.slot;
       bool stale = false;
@@ -340,7 +337,7 @@ class PairPass {
       batch.frozen_j[l] = static_cast<double>(Flags[j] & kFrozen);
       if (!uniform_) batch.set_constants(l, mt_.pair(s_.species[i], s_.species[j]));
       image_lanes[n_image] = l;
-      n_image += (c & kImagePair) != 0;
+      n_image += (cd.pair.partner & NeighborList::kShiftMask) != 0;
       lane_i_[l] = static_cast<std::int32_t>(i);
       lane_j_[l] = static_cast<std::int32_t>(j);
       lane_k_[l] = k;
@@ -420,7 +417,7 @@ class PairPass {
     ContactOutput out;
     for (int l = 0; l < lanes; ++l) {
       const NeighborList::Candidate& cd = cand_[c0 + l];
-      const std::uint32_t k = cd.entry & ~kImagePair;
+      const std::uint32_t k = cd.entry;
       const auto [i, j] = oriented_pair(cd.pair.partner, cd.row);
       std::uint32_t sl = nl_.entries[k].slot;
       ContactHistory fresh;
